@@ -1,0 +1,45 @@
+# The stoop-lift study (../shared/spec/lift-model.md): models, MTGs, constraint
+# sets, the recorded trial, and the programs lift-analyze and lift-simulate.
+add_library(sinew_lift STATIC
+  src/lift_model.cc src/muscles.cc src/urdf_writer.cc src/stoop2.cc src/analysis.cc
+  src/simulation.cc src/output.cc)
+target_include_directories(sinew_lift PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sinew_lift PUBLIC Sinew::core Sinew::muscle sinew_ocp)
+set_target_properties(sinew_lift PROPERTIES POSITION_INDEPENDENT_CODE ON)
+sinew_target_warnings(sinew_lift)
+# Where the plots come from: the lift programs call this script with Debian's python3.
+target_compile_definitions(sinew_lift PRIVATE
+  SINEW_LIFT_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_lift.py")
+
+foreach(tool lift-analyze lift-simulate)
+  string(REPLACE "-" "_" source ${tool})
+  add_executable(${tool} tools/${source}.cc)
+  target_link_libraries(${tool} PRIVATE sinew_lift)
+  sinew_target_warnings(${tool})
+endforeach()
+
+if(BUILD_TESTING)
+  set(_stoop2 ${PROJECT_SOURCE_DIR}/../shared/data/stoop2)
+  set(_out ${CMAKE_CURRENT_BINARY_DIR}/test-output)
+  file(MAKE_DIRECTORY ${_out})
+  if(EXISTS ${_stoop2}/q_stoop2.csv)
+    add_test(NAME lift_analyze COMMAND lift-analyze --data ${_stoop2} --out ${_out}/analysis)
+    set_tests_properties(lift_analyze PROPERTIES
+      PASS_REGULAR_EXPRESSION "peak L5/S1 extension moment -197.0[0-9] N m at 2.32 s")
+  endif()
+  add_test(NAME lift_analyze_missing_data
+           COMMAND lift-analyze --data /nonexistent --out ${_out}/no-analysis)
+  set_tests_properties(lift_analyze_missing_data PROPERTIES
+    PASS_REGULAR_EXPRESSION "error: cannot open '/nonexistent/time_stoop2.csv'")
+  add_test(NAME lift_simulate_standing COMMAND lift-simulate --out ${_out}/standing)
+  set_tests_properties(lift_simulate_standing PROPERTIES
+    PASS_REGULAR_EXPRESSION "position [0-9.]+e-1[0-9] .*Final pelvis pitch 0.2459 rad")
+  add_test(NAME lift_simulate_bad_case COMMAND lift-simulate --case robot --out ${_out}/robot)
+  set_tests_properties(lift_simulate_bad_case PROPERTIES WILL_FAIL TRUE)
+  # A malformed controls file: a clear error, a non-zero exit, no result folder left behind.
+  file(WRITE ${_out}/bad_controls.csv "t,a1\n0.0,0.1\n")
+  add_test(NAME lift_simulate_bad_controls
+           COMMAND sh -c "! '$<TARGET_FILE:lift-simulate>' --controls '${_out}/bad_controls.csv' --out '${_out}/bad' && test ! -e '${_out}/bad' && test ! -e '${_out}/bad.partial'")
+  set_tests_properties(lift_simulate_bad_controls PROPERTIES
+    PASS_REGULAR_EXPRESSION "bad_controls.csv:2: expected 19 columns, got 2")
+endif()
