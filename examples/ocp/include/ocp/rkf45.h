@@ -28,6 +28,22 @@ class IntegrationError : public RigidBodyDynamics::Errors::RBDLError {
   double time;
 };
 
+/// Butcher tableau of Fehlberg's 4(5) pair: nodes c, coefficients a, the
+/// fifth-order weights b (propagated) and the error weights e = b5 - b4.
+struct Fehlberg45 {
+  static constexpr double c[6] = {0., 1. / 4., 3. / 8., 12. / 13., 1., 1. / 2.};
+  static constexpr double a[6][5] = {{0., 0., 0., 0., 0.},
+                                     {1. / 4., 0., 0., 0., 0.},
+                                     {3. / 32., 9. / 32., 0., 0., 0.},
+                                     {1932. / 2197., -7200. / 2197., 7296. / 2197., 0., 0.},
+                                     {439. / 216., -8., 3680. / 513., -845. / 4104., 0.},
+                                     {-8. / 27., 2., -3544. / 2565., 1859. / 4104., -11. / 40.}};
+  static constexpr double b[6] = {16. / 135.,      0.,        6656. / 12825.,
+                                  28561. / 56430., -9. / 50., 2. / 55.};
+  static constexpr double e[6] = {1. / 360.,       0.,       -128. / 4275.,
+                                  -2197. / 75240., 1. / 50., 2. / 55.};
+};
+
 /// Tolerances and limits of integrateRkf45. The error test of a step is
 /// max_i |e_i| / (absolute_tolerance + relative_tolerance * max(|x_i|, |x_new_i|)) <= 1.
 struct Rkf45Options {
@@ -67,19 +83,16 @@ Rkf45Statistics integrateRkf45(Rhs&& rhs, double t0, double t1, Vector& x,
     throw RigidBodyDynamics::Errors::RBDLInvalidParameterError(
         "integrateRkf45: tolerances and step sizes must be positive");
   }
-  // Butcher tableau of Fehlberg's 4(5) pair.
-  constexpr double c2 = 1. / 4., c3 = 3. / 8., c4 = 12. / 13., c5 = 1., c6 = 1. / 2.;
-  constexpr double a21 = 1. / 4.;
-  constexpr double a31 = 3. / 32., a32 = 9. / 32.;
-  constexpr double a41 = 1932. / 2197., a42 = -7200. / 2197., a43 = 7296. / 2197.;
-  constexpr double a51 = 439. / 216., a52 = -8., a53 = 3680. / 513., a54 = -845. / 4104.;
-  constexpr double a61 = -8. / 27., a62 = 2., a63 = -3544. / 2565., a64 = 1859. / 4104.,
-                   a65 = -11. / 40.;
-  constexpr double b1 = 16. / 135., b3 = 6656. / 12825., b4 = 28561. / 56430., b5 = -9. / 50.,
-                   b6 = 2. / 55.;
-  // Fifth- minus fourth-order weights: the local error estimate.
-  constexpr double e1 = 1. / 360., e3 = -128. / 4275., e4 = -2197. / 75240., e5 = 1. / 50.,
-                   e6 = 2. / 55.;
+  using F = Fehlberg45;
+  constexpr double c2 = F::c[1], c3 = F::c[2], c4 = F::c[3], c5 = F::c[4], c6 = F::c[5];
+  constexpr double a21 = F::a[1][0];
+  constexpr double a31 = F::a[2][0], a32 = F::a[2][1];
+  constexpr double a41 = F::a[3][0], a42 = F::a[3][1], a43 = F::a[3][2];
+  constexpr double a51 = F::a[4][0], a52 = F::a[4][1], a53 = F::a[4][2], a54 = F::a[4][3];
+  constexpr double a61 = F::a[5][0], a62 = F::a[5][1], a63 = F::a[5][2], a64 = F::a[5][3],
+                   a65 = F::a[5][4];
+  constexpr double b1 = F::b[0], b3 = F::b[2], b4 = F::b[3], b5 = F::b[4], b6 = F::b[5];
+  constexpr double e1 = F::e[0], e3 = F::e[2], e4 = F::e[3], e5 = F::e[4], e6 = F::e[5];
 
   Rkf45Statistics stats;
   const Eigen::Index n = x.size();

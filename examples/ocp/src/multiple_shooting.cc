@@ -1,0 +1,459 @@
+// Direct multiple shooting with exact sensitivities of the RKF45 scheme (see
+// multiple_shooting.h).
+#include "ocp/multiple_shooting.h"
+
+#include <rbdl/rbdl_errors.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <thread>
+
+namespace sinew {
+namespace ocp {
+
+using RigidBodyDynamics::Errors::RBDLInvalidParameterError;
+using RigidBodyDynamics::Errors::RBDLSizeMismatchError;
+
+namespace {
+constexpr double kInfinity = 1e20;
+}  // namespace
+
+// ------------------------------------------------------------ ShootingSystem
+
+void ShootingSystem::dynamicsJacobian(int phase, const VectorNd& x, const VectorNd& u,
+                                      VectorNd& xdot, MatrixNd& A, MatrixNd& B) {
+  dynamics(phase, x, u, xdot);
+  const Eigen::Index nx = x.size(), nu = u.size();
+  A.resize(nx, nx), B.resize(nx, nu);
+  VectorNd plus(nx), minus(nx), xp = x, up = u;
+  for (Eigen::Index j = 0; j < nx; ++j) {
+    const double h = 1e-6 * std::max(1., std::fabs(x[j]));
+    xp[j] = x[j] + h, dynamics(phase, xp, u, plus);
+    xp[j] = x[j] - h, dynamics(phase, xp, u, minus);
+    xp[j] = x[j];
+    A.col(j) = (plus - minus) / (2. * h);
+  }
+  for (Eigen::Index j = 0; j < nu; ++j) {
+    const double h = 1e-6 * std::max(1., std::fabs(u[j]));
+    up[j] = u[j] + h, dynamics(phase, x, up, plus);
+    up[j] = u[j] - h, dynamics(phase, x, up, minus);
+    up[j] = u[j];
+    B.col(j) = (plus - minus) / (2. * h);
+  }
+}
+
+void ShootingSystem::runningCostGradient(int phase, const VectorNd& x, const VectorNd& u,
+                                         VectorNd& Lx, VectorNd& Lu) {
+  Lx.resize(x.size()), Lu.resize(u.size());
+  VectorNd xp = x, up = u;
+  for (Eigen::Index j = 0; j < x.size(); ++j) {
+    const double h = 1e-6 * std::max(1., std::fabs(x[j]));
+    xp[j] = x[j] + h;
+    const double plus = runningCost(phase, xp, u);
+    xp[j] = x[j] - h;
+    Lx[j] = (plus - runningCost(phase, xp, u)) / (2. * h);
+    xp[j] = x[j];
+  }
+  for (Eigen::Index j = 0; j < u.size(); ++j) {
+    const double h = 1e-6 * std::max(1., std::fabs(u[j]));
+    up[j] = u[j] + h;
+    const double plus = runningCost(phase, x, up);
+    up[j] = u[j] - h;
+    Lu[j] = (plus - runningCost(phase, x, up)) / (2. * h);
+    up[j] = u[j];
+  }
+}
+
+void ShootingSystem::stateBounds(const NodeInfo&, VectorNd& lower, VectorNd& upper) const {
+  lower = VectorNd::Constant(stateSize(), -kInfinity);
+  upper = VectorNd::Constant(stateSize(), kInfinity);
+}
+
+void ShootingSystem::controlBounds(const NodeInfo&, VectorNd& lower, VectorNd& upper) const {
+  lower = VectorNd::Constant(controlSize(), -kInfinity);
+  upper = VectorNd::Constant(controlSize(), kInfinity);
+}
+
+// --------------------------------------------------- MultipleShootingProblem
+
+MultipleShootingProblem::MultipleShootingProblem(const ShootingSystem& system,
+                                                 std::vector<PhaseSpec> phases,
+                                                 ShootingOptions options)
+    : phases_(std::move(phases)), options_(options) {
+  if (phases_.empty()) throw RBDLInvalidParameterError("MultipleShootingProblem: no phases");
+  for (const PhaseSpec& p : phases_)
+    if (p.intervals < 1 || !(p.min_duration > 0.) || p.max_duration < p.min_duration ||
+        p.duration_guess < p.min_duration || p.duration_guess > p.max_duration) {
+      std::ostringstream msg;
+      msg << "MultipleShootingProblem: phase '" << p.name << "': expected intervals >= 1 and 0 < "
+          << "min <= guess <= max duration, got " << p.intervals << " intervals, durations "
+          << p.min_duration << " <= " << p.duration_guess << " <= " << p.max_duration << " s";
+      throw RBDLInvalidParameterError(msg.str());
+    }
+  const int threads = std::max(1, options_.threads);
+  for (int t = 0; t < threads; ++t)
+    systems_.push_back(system.clone());
+  nx_ = system.stateSize(), nu_ = system.controlSize();
+  state_scale_ = system.stateScale(), control_scale_ = system.controlScale();
+  int intervals = 0;
+  for (size_t p = 0; p < phases_.size(); ++p)
+    for (int k = 0; k < phases_[p].intervals; ++k, ++intervals)
+      interval_phase_.push_back(static_cast<int>(p));
+  node_count_ = intervals + 1;
+  variable_count_ = node_count_ * (nx_ + nu_);
+  for (const PhaseSpec& p : phases_)
+    duration_index_.push_back(p.freeDuration() ? variable_count_++ : -1);
+  std::vector<double> durations;
+  for (const PhaseSpec& p : phases_)
+    durations.push_back(p.duration_guess);
+  int rows = intervals * nx_;
+  for (int k = 0; k < node_count_; ++k) {
+    node_rows_.push_back(rows);
+    rows += system.nodeConstraintCount(nodeInfo(k, durations));
+  }
+  node_rows_.push_back(rows);
+  constraint_count_ = rows;
+
+  // Jacobian structure (evaluate() fills values in this order).
+  for (int k = 0; k < intervals; ++k) {
+    const int r0 = k * nx_, h = duration_index_[static_cast<size_t>(phaseOfInterval(k))];
+    for (int i = 0; i < nx_; ++i) {
+      for (int j = 0; j < nx_; ++j)
+        jac_rows_.push_back(r0 + i), jac_cols_.push_back(stateIndex(k) + j);
+      jac_rows_.push_back(r0 + i), jac_cols_.push_back(stateIndex(k + 1) + i);
+      for (int j = 0; j < nu_; ++j)
+        jac_rows_.push_back(r0 + i), jac_cols_.push_back(controlIndex(k) + j);
+      for (int j = 0; j < nu_; ++j)
+        jac_rows_.push_back(r0 + i), jac_cols_.push_back(controlIndex(k + 1) + j);
+      if (h >= 0) jac_rows_.push_back(r0 + i), jac_cols_.push_back(h);
+    }
+  }
+  for (int k = 0; k < node_count_; ++k)
+    for (int i = node_rows_[static_cast<size_t>(k)]; i < node_rows_[static_cast<size_t>(k) + 1];
+         ++i) {
+      for (int j = 0; j < nx_; ++j)
+        jac_rows_.push_back(i), jac_cols_.push_back(stateIndex(k) + j);
+      for (int j = 0; j < nu_; ++j)
+        jac_rows_.push_back(i), jac_cols_.push_back(controlIndex(k) + j);
+      for (int h : duration_index_)
+        if (h >= 0) jac_rows_.push_back(i), jac_cols_.push_back(h);
+    }
+  ShootingTrajectory zero;
+  zero.states.assign(static_cast<size_t>(node_count_), VectorNd::Zero(nx_));
+  zero.controls.assign(static_cast<size_t>(node_count_), VectorNd::Zero(nu_));
+  zero.durations = durations;
+  initial_point_ = encode(zero);
+}
+
+NodeInfo MultipleShootingProblem::nodeInfo(int node, const std::vector<double>& durations) const {
+  NodeInfo info{node, 0, 0, 0., 0., 0., node == node_count_ - 1};
+  int first = 0;
+  double start = 0.;
+  for (size_t p = 0; p < phases_.size(); ++p) {
+    const int n = phases_[p].intervals;
+    if (node < first + n || p + 1 == phases_.size()) {
+      info.phase = static_cast<int>(p);
+      info.index_in_phase = node - first;
+      info.phase_start = start;
+      info.phase_duration = durations[p];
+      info.time = start + durations[p] * info.index_in_phase / n;
+      return info;
+    }
+    first += n, start += durations[p];
+  }
+  return info;
+}
+
+VectorNd MultipleShootingProblem::encode(const ShootingTrajectory& t) const {
+  if (static_cast<int>(t.states.size()) != node_count_ ||
+      static_cast<int>(t.controls.size()) != node_count_ || t.durations.size() != phases_.size()) {
+    std::ostringstream msg;
+    msg << "MultipleShootingProblem: expected " << node_count_ << " node states and controls and "
+        << phases_.size() << " durations, got " << t.states.size() << ", " << t.controls.size()
+        << " and " << t.durations.size();
+    throw RBDLSizeMismatchError(msg.str());
+  }
+  VectorNd z(variable_count_);
+  for (int k = 0; k < node_count_; ++k) {
+    if (t.states[static_cast<size_t>(k)].size() != nx_ ||
+        t.controls[static_cast<size_t>(k)].size() != nu_) {
+      std::ostringstream msg;
+      msg << "MultipleShootingProblem: node " << k << ": expected a state of size " << nx_
+          << " and a control of size " << nu_;
+      throw RBDLSizeMismatchError(msg.str());
+    }
+    z.segment(stateIndex(k), nx_) = t.states[static_cast<size_t>(k)].cwiseQuotient(state_scale_);
+    z.segment(controlIndex(k), nu_) =
+        t.controls[static_cast<size_t>(k)].cwiseQuotient(control_scale_);
+  }
+  for (size_t p = 0; p < phases_.size(); ++p)
+    if (duration_index_[p] >= 0) z[duration_index_[p]] = t.durations[p];
+  return z;
+}
+
+ShootingTrajectory MultipleShootingProblem::decode(const VectorNd& z) const {
+  ShootingTrajectory t;
+  for (int k = 0; k < node_count_; ++k) {
+    t.states.push_back(z.segment(stateIndex(k), nx_).cwiseProduct(state_scale_));
+    t.controls.push_back(z.segment(controlIndex(k), nu_).cwiseProduct(control_scale_));
+  }
+  for (size_t p = 0; p < phases_.size(); ++p)
+    t.durations.push_back(duration_index_[p] >= 0 ? z[duration_index_[p]]
+                                                  : phases_[p].duration_guess);
+  return t;
+}
+
+void MultipleShootingProblem::setInitialGuess(const ShootingTrajectory& guess) {
+  initial_point_ = encode(guess);
+}
+
+void MultipleShootingProblem::bounds(VectorNd& x_lower, VectorNd& x_upper, VectorNd& g_lower,
+                                     VectorNd& g_upper) const {
+  x_lower.resize(variable_count_), x_upper.resize(variable_count_);
+  std::vector<double> durations;
+  for (const PhaseSpec& p : phases_)
+    durations.push_back(p.duration_guess);
+  VectorNd lo, hi;
+  for (int k = 0; k < node_count_; ++k) {
+    const NodeInfo info = nodeInfo(k, durations);
+    systems_[0]->stateBounds(info, lo, hi);
+    x_lower.segment(stateIndex(k), nx_) = lo.cwiseQuotient(state_scale_);
+    x_upper.segment(stateIndex(k), nx_) = hi.cwiseQuotient(state_scale_);
+    systems_[0]->controlBounds(info, lo, hi);
+    x_lower.segment(controlIndex(k), nu_) = lo.cwiseQuotient(control_scale_);
+    x_upper.segment(controlIndex(k), nu_) = hi.cwiseQuotient(control_scale_);
+  }
+  for (size_t p = 0; p < phases_.size(); ++p)
+    if (duration_index_[p] >= 0)
+      x_lower[duration_index_[p]] = phases_[p].min_duration,
+      x_upper[duration_index_[p]] = phases_[p].max_duration;
+  g_lower = VectorNd::Zero(constraint_count_), g_upper = VectorNd::Zero(constraint_count_);
+  for (int k = 0; k < node_count_; ++k) {
+    const NodeInfo info = nodeInfo(k, durations);
+    const int r0 = node_rows_[static_cast<size_t>(k)];
+    const int m = node_rows_[static_cast<size_t>(k) + 1] - r0;
+    if (m == 0) continue;
+    systems_[0]->nodeConstraintBounds(info, lo, hi);
+    const VectorNd scale = systems_[0]->nodeConstraintScale(info);
+    g_lower.segment(r0, m) = lo.cwiseQuotient(scale);
+    g_upper.segment(r0, m) = hi.cwiseQuotient(scale);
+  }
+}
+
+void MultipleShootingProblem::jacobianStructure(std::vector<int>& rows,
+                                                std::vector<int>& cols) const {
+  rows = jac_rows_, cols = jac_cols_;
+}
+
+void MultipleShootingProblem::integrate(ShootingSystem& system, int phase, const VectorNd& s,
+                                        const VectorNd& u0, const VectorNd& u1, double delta,
+                                        IntervalResult& out) const {
+  const int nx = nx_, nu = nu_, ny = nx + 1, np = nx + 2 * nu + 1;
+  // Pass 1: adaptive RKF45 in normalised time tau in [0, 1]; dy/dtau = delta (f, L).
+  VectorNd y(ny);
+  y << s, 0.;
+  VectorNd xdot(nx);
+  const auto rhs = [&](double tau, const VectorNd& state, VectorNd& derivative) {
+    const VectorNd u = (1. - tau) * u0 + tau * u1;
+    const VectorNd x = state.head(nx);
+    system.dynamics(phase, x, u, xdot);
+    derivative.resize(ny);
+    derivative << delta * xdot, delta * system.runningCost(phase, x, u);
+  };
+  std::vector<double> grid;
+  Rkf45Options integrator = options_.integrator;
+  integrator.initial_step = std::min(integrator.initial_step, 0.1);
+  out.stats = integrateRkf45(rhs, 0., 1., y, integrator,
+                             [&](double tau, const VectorNd&) { grid.push_back(tau); });
+
+  // Pass 2: the same steps, with the sensitivities S = dy/dp, p = (s, u0, u1, delta),
+  // differentiated through every stage (exact for the frozen step sequence).
+  using F = Fehlberg45;
+  y << s, 0.;
+  MatrixNd S = MatrixNd::Zero(ny, np);
+  S.topLeftCorner(nx, nx).setIdentity();
+  VectorNd k[6], Y(ny);
+  MatrixNd dK[6], dY(ny, np), A, B;
+  VectorNd Lx, Lu;
+  for (size_t step = 0; step + 1 < grid.size(); ++step) {
+    const double tau = grid[step], h = grid[step + 1] - grid[step];
+    for (int i = 0; i < 6; ++i) {
+      Y = y, dY = S;
+      for (int j = 0; j < i; ++j)
+        if (F::a[i][j] != 0.) Y += h * F::a[i][j] * k[j], dY += h * F::a[i][j] * dK[j];
+      const double tau_i = tau + F::c[i] * h;
+      const VectorNd u = (1. - tau_i) * u0 + tau_i * u1;
+      const VectorNd x = Y.head(nx);
+      system.dynamicsJacobian(phase, x, u, xdot, A, B);
+      const double L = system.runningCost(phase, x, u);
+      system.runningCostGradient(phase, x, u, Lx, Lu);
+      k[i].resize(ny);
+      k[i] << delta * xdot, delta * L;
+      // dk = delta [A; Lx^T] dx + delta [B; Lu^T] du + (f, L) ddelta.
+      dK[i].resize(ny, np);
+      const MatrixNd dx = dY.topRows(nx);
+      dK[i].topRows(nx) = delta * (A * dx);
+      dK[i].row(nx) = delta * (Lx.transpose() * dx);
+      const MatrixNd Bu = delta * B;
+      const VectorNd Lu_delta = delta * Lu;
+      dK[i].block(0, nx, nx, nu) += (1. - tau_i) * Bu;
+      dK[i].block(0, nx + nu, nx, nu) += tau_i * Bu;
+      dK[i].block(nx, nx, 1, nu) += (1. - tau_i) * Lu_delta.transpose();
+      dK[i].block(nx, nx + nu, 1, nu) += tau_i * Lu_delta.transpose();
+      dK[i].col(np - 1).head(nx) += xdot;
+      dK[i](nx, np - 1) += L;
+    }
+    for (int i = 0; i < 6; ++i)
+      if (F::b[i] != 0.) y += h * F::b[i] * k[i], S += h * F::b[i] * dK[i];
+  }
+  out.end_state = y.head(nx);
+  out.cost = y[nx];
+  out.sensitivity = S;
+}
+
+void MultipleShootingProblem::evaluate(const VectorNd& z, double& f, VectorNd& gradient,
+                                       VectorNd& g, VectorNd& jacobian) {
+  if (z.size() != variable_count_) {
+    std::ostringstream msg;
+    msg << "MultipleShootingProblem::evaluate: expected " << variable_count_ << " variables, got "
+        << z.size();
+    throw RBDLSizeMismatchError(msg.str());
+  }
+  const ShootingTrajectory t = decode(z);
+  const int intervals = intervalCount();
+  std::vector<IntervalResult> results(static_cast<size_t>(intervals));
+  // Intervals are independent: integrate them on the threads, one system each.
+  std::vector<std::string> errors(systems_.size());
+  const auto work = [&](size_t thread) {
+    try {
+      for (int k = static_cast<int>(thread); k < intervals;
+           k += static_cast<int>(systems_.size())) {
+        const int p = phaseOfInterval(k);
+        integrate(*systems_[thread], p, t.states[static_cast<size_t>(k)],
+                  t.controls[static_cast<size_t>(k)], t.controls[static_cast<size_t>(k) + 1],
+                  t.durations[static_cast<size_t>(p)] / phases_[static_cast<size_t>(p)].intervals,
+                  results[static_cast<size_t>(k)]);
+      }
+    } catch (const std::exception& e) {
+      errors[thread] = e.what();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (size_t i = 1; i < systems_.size(); ++i)
+    pool.emplace_back(work, i);
+  work(0);
+  for (std::thread& th : pool)
+    th.join();
+  for (const std::string& e : errors)
+    if (!e.empty()) throw IntegrationError("multiple shooting: " + e, 0.);
+
+  f = 0.;
+  gradient = VectorNd::Zero(variable_count_);
+  g.resize(constraint_count_);
+  jacobian.resize(static_cast<Eigen::Index>(jac_rows_.size()));
+  last_stats_ = Rkf45Statistics();
+  Eigen::Index entry = 0;
+  const double cost_scale = options_.cost_scale;
+  for (int k = 0; k < intervals; ++k) {
+    const IntervalResult& r = results[static_cast<size_t>(k)];
+    last_stats_.accepted_steps += r.stats.accepted_steps;
+    last_stats_.rejected_steps += r.stats.rejected_steps;
+    last_stats_.rhs_evaluations += r.stats.rhs_evaluations;
+    const int p = phaseOfInterval(k), h = duration_index_[static_cast<size_t>(p)];
+    const double ddelta_dh = 1. / phases_[static_cast<size_t>(p)].intervals;
+    const MatrixNd& S = r.sensitivity;
+    f += r.cost / cost_scale;
+    gradient.segment(stateIndex(k), nx_) +=
+        S.row(nx_).head(nx_).transpose().cwiseProduct(state_scale_) / cost_scale;
+    gradient.segment(controlIndex(k), nu_) +=
+        S.row(nx_).segment(nx_, nu_).transpose().cwiseProduct(control_scale_) / cost_scale;
+    gradient.segment(controlIndex(k + 1), nu_) +=
+        S.row(nx_).segment(nx_ + nu_, nu_).transpose().cwiseProduct(control_scale_) / cost_scale;
+    if (h >= 0) gradient[h] += S(nx_, S.cols() - 1) * ddelta_dh / cost_scale;
+    const VectorNd& next = t.states[static_cast<size_t>(k) + 1];
+    for (int i = 0; i < nx_; ++i) {
+      const double row_scale = state_scale_[i];
+      g[k * nx_ + i] = (next[i] - r.end_state[i]) / row_scale;
+      for (int j = 0; j < nx_; ++j)
+        jacobian[entry++] = -S(i, j) * state_scale_[j] / row_scale;
+      jacobian[entry++] = 1.;
+      for (int j = 0; j < nu_; ++j)
+        jacobian[entry++] = -S(i, nx_ + j) * control_scale_[j] / row_scale;
+      for (int j = 0; j < nu_; ++j)
+        jacobian[entry++] = -S(i, nx_ + nu_ + j) * control_scale_[j] / row_scale;
+      if (h >= 0) jacobian[entry++] = -S(i, S.cols() - 1) * ddelta_dh / row_scale;
+    }
+  }
+  // Node constraints and their derivatives by central differences (cheap
+  // next to the intervals; they may depend on time through the durations).
+  ShootingSystem& system = *systems_[0];
+  for (int k = 0; k < node_count_; ++k) {
+    const int r0 = node_rows_[static_cast<size_t>(k)];
+    const int m = node_rows_[static_cast<size_t>(k) + 1] - r0;
+    if (m == 0) continue;
+    const NodeInfo info = nodeInfo(k, t.durations);
+    const VectorNd scale = system.nodeConstraintScale(info);
+    VectorNd x = t.states[static_cast<size_t>(k)], u = t.controls[static_cast<size_t>(k)];
+    VectorNd c, plus, minus;
+    system.nodeConstraints(info, x, u, c);
+    if (c.size() != m) {
+      std::ostringstream msg;
+      msg << "node " << k << ": nodeConstraints returned " << c.size() << " rows, expected " << m;
+      throw RBDLSizeMismatchError(msg.str());
+    }
+    g.segment(r0, m) = c.cwiseQuotient(scale);
+    MatrixNd D(m, nx_ + nu_ + static_cast<int>(phases_.size()));
+    for (int j = 0; j < nx_ + nu_; ++j) {
+      double& v = j < nx_ ? x[j] : u[j - nx_];
+      const double original = v, step = 1e-6 * std::max(1., std::fabs(v));
+      v = original + step, system.nodeConstraints(info, x, u, plus);
+      v = original - step, system.nodeConstraints(info, x, u, minus);
+      v = original;
+      D.col(j) = (plus - minus) / (2. * step);
+    }
+    for (size_t p = 0; p < phases_.size(); ++p) {
+      if (duration_index_[p] < 0) continue;
+      std::vector<double> d = t.durations;
+      const double step = 1e-6 * std::max(1., d[p]);
+      d[p] = t.durations[p] + step, system.nodeConstraints(nodeInfo(k, d), x, u, plus);
+      d[p] = t.durations[p] - step, system.nodeConstraints(nodeInfo(k, d), x, u, minus);
+      D.col(nx_ + nu_ + static_cast<int>(p)) = (plus - minus) / (2. * step);
+    }
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < nx_; ++j)
+        jacobian[entry++] = D(i, j) * state_scale_[j] / scale[i];
+      for (int j = 0; j < nu_; ++j)
+        jacobian[entry++] = D(i, nx_ + j) * control_scale_[j] / scale[i];
+      for (size_t p = 0; p < phases_.size(); ++p)
+        if (duration_index_[p] >= 0)
+          jacobian[entry++] = D(i, nx_ + nu_ + static_cast<int>(p)) / scale[i];
+    }
+  }
+}
+
+std::vector<std::pair<double, VectorNd>> MultipleShootingProblem::integrateInterval(
+    const ShootingTrajectory& t, int interval, int samples) const {
+  const int p = phaseOfInterval(interval);
+  const double delta =
+      t.durations[static_cast<size_t>(p)] / phases_[static_cast<size_t>(p)].intervals;
+  const NodeInfo info = nodeInfo(interval, t.durations);
+  const VectorNd& u0 = t.controls[static_cast<size_t>(interval)];
+  const VectorNd& u1 = t.controls[static_cast<size_t>(interval) + 1];
+  ShootingSystem& system = *systems_[0];
+  VectorNd x = t.states[static_cast<size_t>(interval)], xdot(nx_);
+  std::vector<std::pair<double, VectorNd>> out{{info.time, x}};
+  const auto rhs = [&](double tau, const VectorNd& state, VectorNd& derivative) {
+    system.dynamics(p, state, (1. - tau) * u0 + tau * u1, xdot);
+    derivative = delta * xdot;
+  };
+  for (int s = 0; s < samples; ++s) {
+    integrateRkf45(rhs, static_cast<double>(s) / samples, static_cast<double>(s + 1) / samples, x,
+                   options_.integrator);
+    out.emplace_back(info.time + delta * (s + 1) / samples, x);
+  }
+  return out;
+}
+
+}  // namespace ocp
+}  // namespace sinew

@@ -1,0 +1,121 @@
+// Shared parts of the NLP back ends: the a-posteriori checks, Ctrl-C, dispatch.
+#include "solver_common.h"
+
+#include <rbdl/rbdl_errors.h>
+
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+#include <csignal>
+
+namespace sinew {
+namespace ocp {
+
+namespace {
+volatile std::sig_atomic_t interrupt_flag = 0;
+void onInterrupt(int) {
+  interrupt_flag = 1;
+}
+}  // namespace
+
+bool interruptRequested() {
+  return interrupt_flag != 0;
+}
+
+namespace detail {
+InterruptGuard::InterruptGuard() {
+  interrupt_flag = 0;
+  previous_ = std::signal(SIGINT, onInterrupt);
+}
+InterruptGuard::~InterruptGuard() {
+  std::signal(SIGINT, previous_);
+}
+}  // namespace detail
+
+namespace {
+
+struct Evaluation {
+  double f;
+  VectorNd gradient, g, jacobian;
+};
+
+Evaluation evaluateAt(NlpProblem& problem, const VectorNd& x) {
+  Evaluation e;
+  problem.evaluate(x, e.f, e.gradient, e.g, e.jacobian);
+  return e;
+}
+
+}  // namespace
+
+double constraintViolation(NlpProblem& problem, const VectorNd& x) {
+  VectorNd xl, xu, gl, gu;
+  problem.bounds(xl, xu, gl, gu);
+  const Evaluation e = evaluateAt(problem, x);
+  double v = 0.;
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    v = std::max({v, xl[i] - x[i], x[i] - xu[i]});
+  for (Eigen::Index i = 0; i < e.g.size(); ++i)
+    v = std::max({v, gl[i] - e.g[i], e.g[i] - gu[i]});
+  return v;
+}
+
+double kktResidual(NlpProblem& problem, const VectorNd& x, VectorNd& lambda) {
+  VectorNd xl, xu, gl, gu;
+  problem.bounds(xl, xu, gl, gu);
+  const Evaluation e = evaluateAt(problem, x);
+  std::vector<int> rows, cols;
+  problem.jacobianStructure(rows, cols);
+  const int n = problem.variableCount(), m = problem.constraintCount();
+  constexpr double kActive = 1e-6;
+  std::vector<int> free_vars, active_rows;
+  for (int i = 0; i < n; ++i)
+    if (x[i] > xl[i] + 1e-8 && x[i] < xu[i] - 1e-8) free_vars.push_back(i);
+  for (int r = 0; r < m; ++r)
+    if (gl[r] == gu[r] || e.g[r] <= gl[r] + kActive || e.g[r] >= gu[r] - kActive)
+      active_rows.push_back(r);
+  std::vector<int> var_pos(n, -1), row_pos(m, -1);
+  for (size_t k = 0; k < free_vars.size(); ++k)
+    var_pos[free_vars[k]] = static_cast<int>(k);
+  for (size_t k = 0; k < active_rows.size(); ++k)
+    row_pos[active_rows[k]] = static_cast<int>(k);
+  // Stationarity on the free variables: grad_F + (J_A)^T_F lambda_A = 0.
+  MatrixNd JT = MatrixNd::Zero(static_cast<Eigen::Index>(free_vars.size()),
+                               static_cast<Eigen::Index>(active_rows.size()));
+  for (size_t k = 0; k < rows.size(); ++k)
+    if (var_pos[cols[k]] >= 0 && row_pos[rows[k]] >= 0)
+      JT(var_pos[cols[k]], row_pos[rows[k]]) += e.jacobian[static_cast<Eigen::Index>(k)];
+  VectorNd grad(static_cast<Eigen::Index>(free_vars.size()));
+  for (size_t k = 0; k < free_vars.size(); ++k)
+    grad[k] = e.gradient[free_vars[k]];
+  lambda = VectorNd::Zero(m);
+  if (free_vars.empty()) return 0.;
+  double residual = grad.cwiseAbs().maxCoeff();
+  if (!active_rows.empty()) {
+    const VectorNd active = JT.colPivHouseholderQr().solve(-grad);
+    for (size_t k = 0; k < active_rows.size(); ++k)
+      lambda[active_rows[k]] = active[k];
+    residual = (grad + JT * active).cwiseAbs().maxCoeff();
+  }
+  return residual / std::max(1., e.gradient.cwiseAbs().maxCoeff());
+}
+
+SolverResult solve(const std::string& solver, NlpProblem& problem, const SolverOptions& options) {
+  if (solver == "ipopt") return solveWithIpopt(problem, options);
+  if (solver == "slsqp") return solveWithSlsqp(problem, options);
+  throw RigidBodyDynamics::Errors::RBDLInvalidParameterError("unknown solver '" + solver +
+                                                             "': expected 'ipopt' or 'slsqp'");
+}
+
+namespace detail {
+void finishResult(NlpProblem& problem, const SolverOptions& options, SolverResult& result) {
+  Evaluation e = evaluateAt(problem, result.x);
+  result.objective = e.f;
+  result.max_constraint_violation = constraintViolation(problem, result.x);
+  result.kkt_residual = kktResidual(problem, result.x, result.constraint_multipliers);
+  result.converged = result.max_constraint_violation <= options.constraint_tolerance &&
+                     result.kkt_residual <= options.tolerance && !result.interrupted;
+}
+}  // namespace detail
+
+}  // namespace ocp
+}  // namespace sinew

@@ -1,0 +1,187 @@
+// The NLopt LD_SLSQP back end. SLSQP is dense (n x n quasi-Newton matrix,
+// dense least-squares subproblems), so it suits compact formulations of a few
+// hundred variables; NLopt may report success with constraints still
+// violated, so the result is re-checked (detail::finishResult).
+#include "solver_common.h"
+
+#include <nlopt.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace sinew {
+namespace ocp {
+
+namespace {
+
+constexpr double kInfinity = 1e19;
+
+struct SlsqpContext {
+  NlpProblem* problem;
+  const SolverOptions* options;
+  SolverResult* result;
+  nlopt_opt opt;
+  std::vector<int> rows, cols;
+  VectorNd g_lower, g_upper;
+  std::vector<int> equality_rows, upper_rows, lower_rows;  // g = gl; g <= gu; gl <= g
+  VectorNd x, gradient, g, jacobian;
+  double f = 0.;
+  bool evaluated = false;
+  std::chrono::steady_clock::time_point start;
+  int objective_calls = 0;
+
+  void update(unsigned n, const double* point) {
+    const Eigen::Map<const VectorNd> p(point, n);
+    if (evaluated && p == x) return;
+    x = p;
+    problem->evaluate(x, f, gradient, g, jacobian);
+    ++result->evaluations;
+    evaluated = true;
+  }
+  /// Writes the constraint rows `which` (sign +1: g - bound, -1: bound - g) and their gradients.
+  void rowsOut(const std::vector<int>& which, const VectorNd& bound, double sign, unsigned n,
+               double* out, double* grad) const {
+    const size_t m = which.size();
+    std::vector<int> position(static_cast<size_t>(g.size()), -1);
+    for (size_t k = 0; k < m; ++k) {
+      out[k] = sign * (g[which[k]] - bound[which[k]]);
+      position[static_cast<size_t>(which[k])] = static_cast<int>(k);
+    }
+    if (!grad) return;
+    std::fill(grad, grad + m * n, 0.);
+    for (size_t k = 0; k < rows.size(); ++k) {
+      const int p = position[static_cast<size_t>(rows[k])];
+      if (p >= 0)
+        grad[static_cast<size_t>(p) * n + static_cast<size_t>(cols[k])] +=
+            sign * jacobian[static_cast<Eigen::Index>(k)];
+    }
+  }
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+};
+
+double objective(unsigned n, const double* x, double* grad, void* data) {
+  auto* c = static_cast<SlsqpContext*>(data);
+  c->update(n, x);
+  if (grad)
+    for (unsigned i = 0; i < n; ++i)
+      grad[i] = c->gradient[i];
+  ++c->objective_calls;
+  if (c->options->progress) {
+    double violation = 0.;
+    for (int r : c->equality_rows)
+      violation = std::max(violation, std::fabs(c->g[r] - c->g_lower[r]));
+    for (int r : c->upper_rows)
+      violation = std::max(violation, c->g[r] - c->g_upper[r]);
+    for (int r : c->lower_rows)
+      violation = std::max(violation, c->g_lower[r] - c->g[r]);
+    c->options->progress({c->objective_calls, c->f, violation, 0., c->elapsed()});
+  }
+  c->result->iterations = c->objective_calls;
+  if (interruptRequested()) {
+    c->result->interrupted = true;
+    c->result->message = "interrupted (Ctrl-C)";
+    nlopt_force_stop(c->opt);
+  }
+  return c->f;
+}
+
+void equalities(unsigned m, double* out, unsigned n, const double* x, double* grad, void* data) {
+  auto* c = static_cast<SlsqpContext*>(data);
+  c->update(n, x);
+  (void)m;
+  c->rowsOut(c->equality_rows, c->g_lower, 1., n, out, grad);
+}
+
+void inequalities(unsigned m, double* out, unsigned n, const double* x, double* grad, void* data) {
+  auto* c = static_cast<SlsqpContext*>(data);
+  c->update(n, x);
+  const size_t upper = c->upper_rows.size();
+  c->rowsOut(c->upper_rows, c->g_upper, 1., n, out, grad);
+  c->rowsOut(c->lower_rows, c->g_lower, -1., n, out + upper, grad ? grad + upper * n : nullptr);
+  (void)m;
+}
+
+}  // namespace
+
+SolverResult solveWithSlsqp(NlpProblem& problem, const SolverOptions& options) {
+  SolverResult result;
+  result.solver = "slsqp";
+  detail::InterruptGuard guard;
+  const unsigned n = static_cast<unsigned>(problem.variableCount());
+  SlsqpContext c;
+  c.problem = &problem, c.options = &options, c.result = &result;
+  VectorNd x_lower, x_upper;
+  problem.bounds(x_lower, x_upper, c.g_lower, c.g_upper);
+  problem.jacobianStructure(c.rows, c.cols);
+  for (int r = 0; r < problem.constraintCount(); ++r) {
+    if (c.g_lower[r] == c.g_upper[r]) {
+      c.equality_rows.push_back(r);
+      continue;
+    }
+    if (c.g_upper[r] < kInfinity) c.upper_rows.push_back(r);
+    if (c.g_lower[r] > -kInfinity) c.lower_rows.push_back(r);
+  }
+  c.opt = nlopt_create(NLOPT_LD_SLSQP, n);
+  c.start = std::chrono::steady_clock::now();
+  std::vector<double> lo(x_lower.data(), x_lower.data() + n),
+      hi(x_upper.data(), x_upper.data() + n);
+  nlopt_set_lower_bounds(c.opt, lo.data());
+  nlopt_set_upper_bounds(c.opt, hi.data());
+  nlopt_set_min_objective(c.opt, objective, &c);
+  const std::vector<double> eq_tol(c.equality_rows.size(), options.constraint_tolerance * 0.1);
+  const std::vector<double> in_tol(c.upper_rows.size() + c.lower_rows.size(),
+                                   options.constraint_tolerance * 0.1);
+  if (!c.equality_rows.empty())
+    nlopt_add_equality_mconstraint(c.opt, static_cast<unsigned>(eq_tol.size()), equalities, &c,
+                                   eq_tol.data());
+  if (!in_tol.empty())
+    nlopt_add_inequality_mconstraint(c.opt, static_cast<unsigned>(in_tol.size()), inequalities, &c,
+                                     in_tol.data());
+  nlopt_set_ftol_rel(c.opt, 1e-14);
+  nlopt_set_xtol_rel(c.opt, 1e-10);
+  nlopt_set_maxeval(c.opt, options.max_iterations);
+  nlopt_set_maxtime(c.opt, options.max_seconds);
+  const VectorNd x0 = problem.initialPoint();
+  std::vector<double> x(x0.data(), x0.data() + n);
+  for (unsigned i = 0; i < n; ++i)
+    x[i] = std::min(std::max(x[i], lo[i]), hi[i]);
+  double f = 0.;
+  const nlopt_result status = nlopt_optimize(c.opt, x.data(), &f);
+  nlopt_destroy(c.opt);
+  result.x = Eigen::Map<const VectorNd>(x.data(), n);
+  result.seconds = c.elapsed();
+  if (result.message.empty()) {
+    switch (status) {
+      case NLOPT_SUCCESS:
+        result.message = "success";
+        break;
+      case NLOPT_FTOL_REACHED:
+        result.message = "ftol reached";
+        break;
+      case NLOPT_XTOL_REACHED:
+        result.message = "xtol reached";
+        break;
+      case NLOPT_MAXEVAL_REACHED:
+        result.message = "maximum evaluations";
+        result.interrupted = true;
+        break;
+      case NLOPT_MAXTIME_REACHED:
+        result.message = "time limit";
+        result.interrupted = true;
+        break;
+      case NLOPT_ROUNDOFF_LIMITED:
+        result.message = "roundoff limited";
+        break;
+      default:
+        result.message = "failure (NLopt code " + std::to_string(static_cast<int>(status)) + ")";
+    }
+  }
+  detail::finishResult(problem, options, result);
+  return result;
+}
+
+}  // namespace ocp
+}  // namespace sinew

@@ -1,0 +1,202 @@
+// The optimal-control module (examples/ocp): multiple-shooting derivatives
+// against central differences, and both NLP back ends on problems with known
+// solutions.
+#include "error_message.h"
+
+#include <gtest/gtest.h>
+#include <ocp/multiple_shooting.h>
+#include <ocp/nlp.h>
+#include <rbdl/rbdl_errors.h>
+
+#include <cmath>
+#include <random>
+
+using namespace sinew::ocp;
+using sinew_test::errorMessage;
+
+namespace {
+
+/// Double integrator p'' = u, cost integrand u^2 + time_weight; starts at
+/// rest at p = 0, ends at rest at p = 1; with two phases, the second starts at p = 0.5.
+class DoubleIntegrator : public ShootingSystem {
+ public:
+  explicit DoubleIntegrator(double time_weight) : time_weight_(time_weight) {}
+  std::unique_ptr<ShootingSystem> clone() const override {
+    return std::make_unique<DoubleIntegrator>(*this);
+  }
+  int stateSize() const override { return 2; }
+  int controlSize() const override { return 1; }
+  void dynamics(int, const VectorNd& x, const VectorNd& u, VectorNd& xdot) override {
+    xdot.resize(2);
+    xdot << x[1], u[0];
+  }
+  void dynamicsJacobian(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot,
+                        MatrixNd& A, MatrixNd& B) override {
+    dynamics(phase, x, u, xdot);
+    A = MatrixNd::Zero(2, 2), A(0, 1) = 1.;
+    B = MatrixNd::Zero(2, 1), B(1, 0) = 1.;
+  }
+  double runningCost(int, const VectorNd&, const VectorNd& u) override {
+    return u[0] * u[0] + time_weight_;
+  }
+  void runningCostGradient(int, const VectorNd&, const VectorNd& u, VectorNd& Lx,
+                           VectorNd& Lu) override {
+    Lx = VectorNd::Zero(2), Lu = VectorNd::Constant(1, 2. * u[0]);
+  }
+  int nodeConstraintCount(const NodeInfo& n) const override {
+    return n.node == 0 || n.last ? 2 : (n.phase == 1 && n.index_in_phase == 0 ? 1 : 0);
+  }
+  void nodeConstraints(const NodeInfo& n, const VectorNd& x, const VectorNd&,
+                       VectorNd& c) override {
+    if (n.node == 0 || n.last) {
+      c.resize(2);
+      c << x[0], x[1];
+    } else if (nodeConstraintCount(n) == 1) {
+      c = VectorNd::Constant(1, x[0]);
+    } else {
+      c.resize(0);
+    }
+  }
+  void nodeConstraintBounds(const NodeInfo& n, VectorNd& lower, VectorNd& upper) const override {
+    if (n.node == 0)
+      lower = upper = VectorNd::Zero(2);
+    else if (n.last)
+      lower = upper = (VectorNd(2) << 1., 0.).finished();
+    else
+      lower = upper = VectorNd::Constant(nodeConstraintCount(n), 0.5);
+  }
+
+ private:
+  double time_weight_;
+};
+
+/// A damped pendulum with a nonlinear cost, for the derivative check (the
+/// default central-difference dynamics Jacobian).
+class Pendulum : public ShootingSystem {
+ public:
+  std::unique_ptr<ShootingSystem> clone() const override {
+    return std::make_unique<Pendulum>(*this);
+  }
+  int stateSize() const override { return 2; }
+  int controlSize() const override { return 2; }
+  void dynamics(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot) override {
+    xdot.resize(2);
+    xdot << x[1], -(phase + 1.) * std::sin(x[0]) - 0.3 * x[1] + u[0] * u[1];
+  }
+  double runningCost(int, const VectorNd& x, const VectorNd& u) override {
+    return u.squaredNorm() + std::cos(x[0]) * x[1] * x[1];
+  }
+  int nodeConstraintCount(const NodeInfo& n) const override { return n.node % 2 ? 1 : 0; }
+  void nodeConstraints(const NodeInfo& n, const VectorNd& x, const VectorNd& u,
+                       VectorNd& c) override {
+    c = VectorNd::Constant(nodeConstraintCount(n), x[0] * u[1] + n.time * x[1]);
+  }
+  void nodeConstraintBounds(const NodeInfo& n, VectorNd& lower, VectorNd& upper) const override {
+    lower = VectorNd::Constant(nodeConstraintCount(n), -1.);
+    upper = VectorNd::Constant(nodeConstraintCount(n), 1.);
+  }
+  VectorNd stateScale() const override { return (VectorNd(2) << 0.5, 2.).finished(); }
+};
+
+TEST(MultipleShooting, DerivativesMatchCentralDifferences) {
+  ShootingOptions options;
+  options.integrator.absolute_tolerance = options.integrator.relative_tolerance = 1e-12;
+  options.threads = 2;
+  MultipleShootingProblem ocp(
+      Pendulum(),
+      {{"one", 3, 0.8, 0.5, 1.5}, {"two", 2, 0.6, 0.6, 0.6}, {"three", 2, 0.7, 0.3, 1.0}}, options);
+  EXPECT_EQ(ocp.nodeCount(), 8);
+  EXPECT_EQ(ocp.variableCount(), 8 * 4 + 2);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  VectorNd z = ocp.initialPoint();
+  for (Eigen::Index i = 0; i < z.size() - 2; ++i)
+    z[i] = unit(rng);
+  z[z.size() - 2] = 0.9, z[z.size() - 1] = 0.55;
+  double f;
+  VectorNd grad, g, jac;
+  ocp.evaluate(z, f, grad, g, jac);
+  std::vector<int> rows, cols;
+  ocp.jacobianStructure(rows, cols);
+  MatrixNd J = MatrixNd::Zero(ocp.constraintCount(), ocp.variableCount());
+  for (size_t k = 0; k < rows.size(); ++k)
+    J(rows[k], cols[k]) += jac[static_cast<Eigen::Index>(k)];
+  const double h = 1e-5;
+  double worst_gradient = 0., worst_jacobian = 0.;
+  for (Eigen::Index j = 0; j < z.size(); ++j) {
+    VectorNd zp = z, zm = z, gp, gm, unused_v, unused_j;
+    double fp, fm;
+    zp[j] += h, zm[j] -= h;
+    ocp.evaluate(zp, fp, unused_v, gp, unused_j);
+    ocp.evaluate(zm, fm, unused_v, gm, unused_j);
+    worst_gradient = std::max(worst_gradient, std::fabs((fp - fm) / (2. * h) - grad[j]));
+    worst_jacobian =
+        std::max(worst_jacobian, ((gp - gm) / (2. * h) - J.col(j)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_gradient, 1e-7);
+  EXPECT_LT(worst_jacobian, 1e-7);
+}
+
+void expectMinimumEffortSolution(const std::string& solver) {
+  // Fixed T = 1: u(t) = 6 - 12 t, cost 12; linear controls represent it exactly.
+  MultipleShootingProblem ocp(DoubleIntegrator(0.), {{"move", 6, 1.0, 1.0, 1.0}});
+  SolverOptions options;
+  options.max_iterations = 200;
+  int reports = 0;
+  options.progress = [&](const IterationInfo&) { ++reports; };
+  const SolverResult r = solve(solver, ocp, options);
+  EXPECT_TRUE(r.converged) << solver << ": " << r.message << " violation "
+                           << r.max_constraint_violation << " kkt " << r.kkt_residual;
+  EXPECT_NEAR(r.objective, 12., 1e-5) << solver;
+  const ShootingTrajectory t = ocp.decode(r.x);
+  for (int k = 0; k < ocp.nodeCount(); ++k)
+    EXPECT_NEAR(t.controls[static_cast<size_t>(k)][0], 6. - 12. * k / 6., 1e-3) << solver << k;
+  EXPECT_GT(reports, 0);
+  EXPECT_LT(r.kkt_residual, 1e-5);
+}
+
+TEST(NlpSolvers, IpoptFindsTheMinimumEffortMotion) {
+  expectMinimumEffortSolution("ipopt");
+}
+TEST(NlpSolvers, SlsqpFindsTheMinimumEffortMotion) {
+  expectMinimumEffortSolution("slsqp");
+}
+
+// Free durations in two phases: min integral (u^2 + 1) dt gives T = 36^(1/4),
+// J = 12 / T^3 + T, and the midpoint at T / 2.
+TEST(NlpSolvers, FreeDurationsOfTwoPhases) {
+  const double T = std::pow(36., 0.25);
+  for (const char* solver : {"ipopt", "slsqp"}) {
+    MultipleShootingProblem ocp(DoubleIntegrator(1.),
+                                {{"first", 4, 1.0, 0.3, 3.0}, {"second", 4, 1.0, 0.3, 3.0}});
+    // SLSQP stops on its own objective-change test, here at a KKT residual of 2e-5.
+    SolverOptions options;
+    options.tolerance = 1e-4;
+    const SolverResult r = solve(solver, ocp, options);
+    EXPECT_TRUE(r.converged) << solver << ": " << r.message << " violation "
+                             << r.max_constraint_violation << " kkt " << r.kkt_residual;
+    const ShootingTrajectory t = ocp.decode(r.x);
+    EXPECT_NEAR(t.durations[0] + t.durations[1], T, 1e-4) << solver;
+    EXPECT_NEAR(t.durations[0], T / 2., 1e-4) << solver;
+    EXPECT_NEAR(r.objective, 12. / (T * T * T) + T, 1e-6) << solver;
+  }
+}
+
+TEST(NlpSolvers, BadInput) {
+  EXPECT_NE(errorMessage([] {
+              MultipleShootingProblem(DoubleIntegrator(0.), {{"bad", 0, 1., 1., 1.}});
+            }).find("phase 'bad'"),
+            std::string::npos);
+  EXPECT_NE(errorMessage([] {
+              MultipleShootingProblem(DoubleIntegrator(0.), {{"guess", 2, 5., 1., 2.}});
+            }).find("min <= guess <= max"),
+            std::string::npos);
+  MultipleShootingProblem ocp(DoubleIntegrator(0.), {{"move", 2, 1.0, 1.0, 1.0}});
+  EXPECT_NE(errorMessage([&] {
+              solve("simplex", ocp, SolverOptions());
+            }).find("unknown solver 'simplex': expected 'ipopt' or 'slsqp'"),
+            std::string::npos);
+  EXPECT_THROW(ocp.encode(ShootingTrajectory()), RigidBodyDynamics::Errors::RBDLSizeMismatchError);
+}
+
+}  // namespace
