@@ -2,7 +2,7 @@
 # sets, the recorded trial, and the programs lift-analyze and lift-simulate.
 add_library(sinew_lift STATIC
   src/lift_model.cc src/muscles.cc src/urdf_writer.cc src/stoop2.cc src/analysis.cc
-  src/simulation.cc src/output.cc)
+  src/simulation.cc src/output.cc src/lift_ocp.cc)
 target_include_directories(sinew_lift PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sinew_lift PUBLIC Sinew::core Sinew::muscle sinew_ocp)
 set_target_properties(sinew_lift PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -11,7 +11,7 @@ sinew_target_warnings(sinew_lift)
 target_compile_definitions(sinew_lift PRIVATE
   SINEW_LIFT_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_lift.py")
 
-foreach(tool lift-analyze lift-simulate)
+foreach(tool lift-analyze lift-simulate lift-study)
   string(REPLACE "-" "_" source ${tool})
   add_executable(${tool} tools/${source}.cc)
   target_link_libraries(${tool} PRIVATE sinew_lift)
@@ -40,6 +40,13 @@ if(BUILD_TESTING)
   file(WRITE ${_out}/bad_controls.csv "t,a1\n0.0,0.1\n")
   add_test(NAME lift_simulate_bad_controls
            COMMAND sh -c "! '$<TARGET_FILE:lift-simulate>' --controls '${_out}/bad_controls.csv' --out '${_out}/bad' && test ! -e '${_out}/bad' && test ! -e '${_out}/bad.partial'")
+  add_test(NAME lift_study_bad_solver
+           COMMAND lift-study --quick --solver simplex --no-plots --out ${_out}/bad-solver)
+  set_tests_properties(lift_study_bad_solver PROPERTIES
+    PASS_REGULAR_EXPRESSION "unknown solver 'simplex': expected 'ipopt' or 'slsqp'")
+  add_test(NAME lift_study_bad_case COMMAND lift-study --case robot --out ${_out}/bad-case)
+  set_tests_properties(lift_study_bad_case PROPERTIES
+    PASS_REGULAR_EXPRESSION "unknown case 'robot'")
   set_tests_properties(lift_simulate_bad_controls PROPERTIES
     PASS_REGULAR_EXPRESSION "bad_controls.csv:2: expected 19 columns, got 2")
 endif()

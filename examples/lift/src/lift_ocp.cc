@@ -1,0 +1,391 @@
+// The lift study's OCP (see lift_ocp.h; lift-model.md §7).
+#include "lift/lift_ocp.h"
+
+#include "lift/simulation.h"
+
+#include <rbdl/rbdl_errors.h>
+
+#include <Eigen/LU>
+#include <cmath>
+#include <sstream>
+
+namespace sinew {
+namespace lift {
+
+using namespace RigidBodyDynamics;
+using namespace RigidBodyDynamics::Math;
+
+namespace {
+
+constexpr double kInf = 1e20;
+constexpr double kFriction = 0.8;          // §7.3 (rubber on dry concrete)
+constexpr double kLegClearance = 0.20;     // m, §3 / §7.3
+constexpr double kBoxWeight = 15. * 9.81;  // N
+constexpr double kForceScale = 100.;       // N: force rows are O(1) in the NLP
+
+// §2.6 event poses (human-only numbering; box pitch on the floor set to 0).
+const double kEventTimes[4] = {0.00, 1.50, 2.22, 3.90};
+const double kEventPoses[4][15] = {
+    {0.34829, 0.11767, 0, 0.034683, 0.95968, 0.24589, -0.28877, 0.14353, -0.15916, -0.15085,
+     0.083235, 0.40594, -0.23998, -0.30754, 0.08506},
+    {0.3482, 0.1175, 0, -0.1796, 0.8678, 1.4617, -2.0861, 0.7951, -0.2264, 0.2601, -0.0785, -0.4643,
+     -1.7148, -0.0936, 0.0660},
+    {0.3463, 0.1208, -0.0039, -0.1741, 0.8613, 1.4425, -2.0913, 0.8470, -0.2314, 0.2813, -0.1207,
+     -0.5077, -1.6992, -0.0515, 0.0829},
+    {0.22886, 0.66601, 0.03060, 0.010776, 0.95738, 0.23960, -0.27018, 0.062030, -0.099867, -0.18000,
+     0.029177, 0.22928, -0.35355, -0.12940, 0.06770}};
+
+// §7.6 bounds per human-only coordinate: q_min, q_max, qdot bound.
+const double kHumanBounds[15][3] = {{-2, 2, 2.5},
+                                    {-2, 2, 2.5},
+                                    {-2, 2, 2.5},  // box
+                                    {-1.0, 1.0, 2.5},
+                                    {-0.5, 1.5, 2.5},
+                                    {-M_PI, M_PI, 7.854},             // pelvis
+                                    {-M_PI, 0.5236, 3.383756},        // hip
+                                    {0, 4.712389, 4.804025},          // knee
+                                    {-0.785398, 1.047198, 4.318650},  // ankle
+                                    {-0.261799, 0.497419, 4.807750},
+                                    {-0.261799, 0.497419, 4.807750},   // lumbar 1, 2
+                                    {-1.047198, 1.047198, 2.295107},   // neck
+                                    {-3.665191, 1.047198, 4.769100},   // shoulder
+                                    {-4.712389, 0.1, 4.612500},        // elbow
+                                    {-1.047198, 1.047198, 5.442500}};  // wrist
+const double kExoBounds[9][3] = {{-1.0, 1.0, 2.5},
+                                 {-0.5, 1.5, 2.5},
+                                 {-M_PI, M_PI, 7.854},
+                                 {-M_PI, M_PI, 7.854},
+                                 {-0.5, 0.5, 1.0},
+                                 {-M_PI / 2, M_PI / 2, 7.854},
+                                 {-M_PI / 2, M_PI / 2, 7.854},
+                                 {-0.5, 0.5, 1.0},
+                                 {-M_PI / 2, M_PI / 2, 7.854}};
+
+}  // namespace
+
+std::vector<ocp::PhaseSpec> liftPhases(const LiftOcpSettings& s) {
+  return {{"bend", s.intervals[0], 1.50, 1.1, 1.8},
+          {"load", s.intervals[1], 0.72, 0.72, 0.72},
+          {"lift", s.intervals[2], 0.8 * 1.68, 0.5, 1.2 * 0.8 * 1.68}};
+}
+
+LiftShootingSystem::LiftShootingSystem(Case which, const std::array<int, 3>& intervals)
+    : lift_(which), muscles_(lift_), intervals_(intervals) {
+  for (Phase p : {Phase::Bend, Phase::Load, Phase::Lift})
+    phases_.push_back(lift_.constraints(p));
+  start_pose_ = lift_.startPose();
+}
+
+LiftShootingSystem::LiftShootingSystem(const LiftShootingSystem& other)
+    : ocp::ShootingSystem(other),
+      lift_(other.lift_.which()),
+      muscles_(lift_),
+      intervals_(other.intervals_),
+      start_pose_(other.start_pose_) {
+  for (Phase p : {Phase::Bend, Phase::Load, Phase::Lift})
+    phases_.push_back(lift_.constraints(p));
+}
+
+std::unique_ptr<ocp::ShootingSystem> LiftShootingSystem::clone() const {
+  return std::make_unique<LiftShootingSystem>(*this);
+}
+
+int LiftShootingSystem::controlSize() const {
+  return LiftMuscles::kMtgCount + (lift_.hasExo() ? 2 : 0);
+}
+
+LiftNodeState LiftShootingSystem::evaluateNode(int phase, const VectorNd& x, const VectorNd& u) {
+  const int n = static_cast<int>(lift_.dofCount());
+  LiftNodeState s;
+  s.q = x.head(n), s.qdot = x.tail(n);
+  s.tau = muscles_.netJointTorques(s.q, s.qdot, u.head(LiftMuscles::kMtgCount));
+  if (lift_.hasExo()) {
+    s.tau[lift_.coordinates().exo_hip_motor] += kExoMotorPeakTorque * u[LiftMuscles::kMtgCount];
+    s.tau[lift_.coordinates().exo_lumbar_motor] +=
+        kExoMotorPeakTorque * u[LiftMuscles::kMtgCount + 1];
+  }
+  PhaseConstraints& pc = phases_[static_cast<size_t>(phase)];
+  s.qddot.resize(n);
+  ForwardDynamicsConstraintsDirect(lift_.mutableModel(), s.q, s.qdot, s.tau, pc.set, s.qddot);
+  s.lambda = pc.set.force;
+  s.forces = lift_.forces(pc, s.q, s.lambda);
+  return s;
+}
+
+void LiftShootingSystem::dynamics(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot) {
+  const LiftNodeState s = evaluateNode(phase, x, u);
+  xdot.resize(x.size());
+  xdot << s.qdot, s.qddot;
+}
+
+void LiftShootingSystem::dynamicsJacobian(int phase, const VectorNd& x, const VectorNd& u,
+                                          VectorNd& xdot, MatrixNd& A, MatrixNd& B) {
+  const int n = static_cast<int>(lift_.dofCount()), nx = 2 * n, nu = controlSize();
+  dynamics(phase, x, u, xdot);
+  // The KKT matrix of the nominal solve: d qddot / d tau = first n rows of its inverse.
+  const PhaseConstraints& pc = phases_[static_cast<size_t>(phase)];
+  const Eigen::PartialPivLU<MatrixNd> kkt(pc.set.A);
+  B = MatrixNd::Zero(nx, nu);
+  const VectorNd q = x.head(n), qdot = x.tail(n);
+  VectorNd rhs = VectorNd::Zero(pc.set.A.rows());
+  const auto response = [&](int coordinate) {
+    rhs.setZero();
+    rhs[coordinate] = 1.;
+    return VectorNd(kkt.solve(rhs).head(n));
+  };
+  const auto& mtgs = muscles_.mtgs();
+  for (int k = 0; k < LiftMuscles::kMtgCount; ++k) {
+    const JointMtg& m = mtgs[static_cast<size_t>(k)];
+    RigidBodyDynamics::Addons::Muscle::TorqueMuscleInfo info;
+    m.muscle.calcTorqueMuscleInfo(m.coordinate_factor * q[m.coordinate],
+                                  m.coordinate_factor * qdot[m.coordinate], u[k], info);
+    B.block(n, k, n, 1) = response(m.coordinate) * info.DjointTorque_Dactivation;
+  }
+  if (lift_.hasExo()) {
+    B.block(n, LiftMuscles::kMtgCount, n, 1) =
+        response(lift_.coordinates().exo_hip_motor) * kExoMotorPeakTorque;
+    B.block(n, LiftMuscles::kMtgCount + 1, n, 1) =
+        response(lift_.coordinates().exo_lumbar_motor) * kExoMotorPeakTorque;
+  }
+  A.resize(nx, nx);
+  VectorNd perturbed = x, xdot_plus(nx);
+  for (int j = 0; j < nx; ++j) {
+    const double h = 1e-7 * std::max(1., std::fabs(x[j]));
+    perturbed[j] = x[j] + h;
+    dynamics(phase, perturbed, u, xdot_plus);
+    perturbed[j] = x[j];
+    A.col(j) = (xdot_plus - xdot) / h;
+  }
+}
+
+double LiftShootingSystem::runningCost(int, const VectorNd&, const VectorNd& u) {
+  return 0.25 * u.head(LiftMuscles::kMtgCount).squaredNorm();  // §7.4
+}
+
+void LiftShootingSystem::runningCostGradient(int, const VectorNd& x, const VectorNd& u,
+                                             VectorNd& Lx, VectorNd& Lu) {
+  Lx = VectorNd::Zero(x.size());
+  Lu = VectorNd::Zero(u.size());
+  Lu.head(LiftMuscles::kMtgCount) = 0.5 * u.head(LiftMuscles::kMtgCount);
+}
+
+void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s,
+                                     std::vector<Row>& rows) const {
+  const Coordinates& c = lift_.coordinates();
+  const int n = static_cast<int>(lift_.dofCount());
+  const bool values = s != nullptr;
+  const auto add = [&rows](double value, double lower, double upper, double scale) {
+    rows.push_back({value, lower, upper, scale});
+  };
+  const PhaseForces* f = values ? &s->forces : nullptr;
+  Model& m = const_cast<LiftModel&>(lift_).mutableModel();
+  const int phase = node.phase;
+  const bool phase2_start = phase == 1 && node.index_in_phase == 0;
+  const bool phase3_start = phase == 2 && node.index_in_phase == 0;
+
+  // (b) start: pose (15), exo consistency (9 weld errors), all velocities zero.
+  if (node.node == 0) {
+    for (int k = 0; k < 15; ++k) {
+      const int i = c.box_x + k;
+      add(values ? s->q[i] : 0., start_pose_[i], start_pose_[i], 1.);
+    }
+    if (lift_.hasExo()) {
+      VectorNd err = VectorNd::Zero(phases_[0].set.size());
+      if (values) {
+        ConstraintSet& cs = const_cast<ConstraintSet&>(phases_[0].set);
+        CalcConstraintsPositionError(m, s->q, cs, err, true);
+      }
+      for (int w = 0; w < 3; ++w)
+        for (int k = 0; k < 3; ++k)
+          add(err[phases_[0].rows.exo_weld[w] + k], 0., 0., 1.);
+    }
+    for (int i = 0; i < n; ++i)
+      add(values ? s->qdot[i] : 0., 0., 0., 1.);
+  }
+  // (c) start of phase 2: the grip point reaches the handle, hand pitch = box pitch.
+  if (phase2_start) {
+    Vector3d grip = Vector3d::Zero(), handle = Vector3d::Zero(), vgrip = Vector3d::Zero(),
+             vhandle = Vector3d::Zero();
+    double hand_pitch = 0., box_pitch = 0.;
+    if (values) {
+      grip = CalcBodyToBaseCoordinates(m, s->q, lift_.hand, points::grip, true);
+      handle = CalcBodyToBaseCoordinates(m, s->q, lift_.box, points::box_handle, false);
+      vgrip = CalcPointVelocity(m, s->q, s->qdot, lift_.hand, points::grip, true);
+      vhandle = CalcPointVelocity(m, s->q, s->qdot, lift_.box, points::box_handle, false);
+      hand_pitch = s->q[c.pelvis_pitch] + s->q[c.lumbar1] + s->q[c.lumbar2] + s->q[c.shoulder] +
+                   s->q[c.elbow] + s->q[c.wrist];
+      box_pitch = s->q[c.box_pitch];
+    }
+    add(grip.x() - handle.x(), 0., 0., 0.01);
+    add(grip.z() - handle.z(), 0., 0., 0.01);
+    add(vgrip.x() - vhandle.x(), 0., 0., 0.1);
+    add(vgrip.z() - vhandle.z(), 0., 0., 0.1);
+    add(hand_pitch - box_pitch, 0., 0., 0.1);
+    double w_hand = 0., w_box = 0.;
+    if (values) {
+      w_hand = s->qdot[c.pelvis_pitch] + s->qdot[c.lumbar1] + s->qdot[c.lumbar2] +
+               s->qdot[c.shoulder] + s->qdot[c.elbow] + s->qdot[c.wrist];
+      w_box = s->qdot[c.box_pitch];
+    }
+    add(w_hand - w_box, 0., 0., 0.1);
+  }
+  // (d) start of phase 3: the weld carries the whole box weight, no shear, no moment.
+  if (phase3_start) {
+    add(values ? f->hand_weld.fx : 0., 0., 0., kForceScale);
+    add(values ? f->hand_weld.fz : 0., -kBoxWeight, -kBoxWeight, kForceScale);
+    add(values ? f->hand_weld.my : 0., 0., 0., 10.);
+  }
+  // (e) end: knee, pelvis pitch and lumbar 1 at the recorded end pose; joints at rest.
+  if (node.last) {
+    const int human_only[3] = {7, 5, 9};  // knee, pelvis pitch, L1 in the 15-numbering
+    const int model_index[3] = {c.knee, c.pelvis_pitch, c.lumbar1};
+    for (int k = 0; k < 3; ++k)
+      add(values ? s->q[model_index[k]] : 0., kEventPoses[3][human_only[k]],
+          kEventPoses[3][human_only[k]], 1.);
+    for (int j : c.actuatedHumanJoints())
+      add(values ? s->qdot[j] : 0., 0., 0., 1.);
+  }
+  // (a) path constraints.
+  if (node.node != 0 && !node.last)
+    add(values ? s->qdot[c.lumbar1] - s->qdot[c.lumbar2] : 0., 0., 0., 1.);
+  add(values ? f->heel.fz : 0., 0., kInf, kForceScale);
+  add(values ? f->toe_z : 0., 0., kInf, kForceScale);
+  const double normal = values ? f->heel.fz + f->toe_z : 0.;
+  add(values ? kFriction * normal + f->heel.fx : 0., 0., kInf, kForceScale);
+  add(values ? kFriction * normal - f->heel.fx : 0., 0., kInf, kForceScale);
+  if (phase >= 1) {
+    double knee_clearance = 0., hip_clearance = 0.;
+    if (values) {
+      const Vector3d knee = CalcBodyToBaseCoordinates(m, s->q, lift_.shank, Vector3d::Zero(), true);
+      const Vector3d hip = CalcBodyToBaseCoordinates(m, s->q, lift_.thigh, Vector3d::Zero(), false);
+      const Vector3d bottom =
+          CalcBodyToBaseCoordinates(m, s->q, lift_.box, points::box_bottom, false);
+      const Vector3d top = CalcBodyToBaseCoordinates(m, s->q, lift_.box, points::box_top, false);
+      const double th = s->q[c.box_pitch];
+      const auto box_x = [th](const Vector3d& d) {
+        return std::cos(th) * d.x() - std::sin(th) * d.z();
+      };
+      knee_clearance = box_x(bottom - knee);
+      hip_clearance = box_x(top - hip);
+    }
+    add(knee_clearance, kLegClearance, kInf, 0.1);
+    add(hip_clearance, kLegClearance, kInf, 0.1);
+  }
+  if (phase == 1) {
+    // Vertical hand force only, growing linearly to the box weight (§7.3).
+    const double ramp = -kBoxWeight * (node.time - node.phase_start) / node.phase_duration;
+    add(values ? f->grip.fx : 0., 0., 0., kForceScale);
+    add(values ? f->proximal_x : 0., 0., 0., kForceScale);
+    add(values ? f->grip.fz - ramp : 0., 0., 0., kForceScale);
+  }
+}
+
+int LiftShootingSystem::nodeConstraintCount(const ocp::NodeInfo& node) const {
+  std::vector<Row> rows;
+  collectRows(node, nullptr, rows);
+  return static_cast<int>(rows.size());
+}
+
+void LiftShootingSystem::nodeConstraints(const ocp::NodeInfo& node, const VectorNd& x,
+                                         const VectorNd& u, VectorNd& c) {
+  LiftNodeState s = evaluateNode(node.phase, x, u);
+  std::vector<Row> rows;
+  collectRows(node, &s, rows);
+  c.resize(static_cast<Eigen::Index>(rows.size()));
+  for (size_t k = 0; k < rows.size(); ++k)
+    c[static_cast<Eigen::Index>(k)] = rows[k].value;
+}
+
+void LiftShootingSystem::nodeConstraintBounds(const ocp::NodeInfo& node, VectorNd& lower,
+                                              VectorNd& upper) const {
+  std::vector<Row> rows;
+  collectRows(node, nullptr, rows);
+  lower.resize(static_cast<Eigen::Index>(rows.size()));
+  upper.resize(static_cast<Eigen::Index>(rows.size()));
+  for (size_t k = 0; k < rows.size(); ++k)
+    lower[static_cast<Eigen::Index>(k)] = rows[k].lower,
+    upper[static_cast<Eigen::Index>(k)] = rows[k].upper;
+}
+
+VectorNd LiftShootingSystem::nodeConstraintScale(const ocp::NodeInfo& node) const {
+  std::vector<Row> rows;
+  collectRows(node, nullptr, rows);
+  VectorNd scale(static_cast<Eigen::Index>(rows.size()));
+  for (size_t k = 0; k < rows.size(); ++k)
+    scale[static_cast<Eigen::Index>(k)] = rows[k].scale;
+  return scale;
+}
+
+void LiftShootingSystem::stateBounds(const ocp::NodeInfo&, VectorNd& lower, VectorNd& upper) const {
+  const int n = static_cast<int>(lift_.dofCount());
+  lower.resize(2 * n), upper.resize(2 * n);
+  const int offset = lift_.coordinates().box_x;
+  for (int i = 0; i < n; ++i) {
+    const double* b = i < offset ? kExoBounds[i] : kHumanBounds[i - offset];
+    lower[i] = b[0], upper[i] = b[1], lower[n + i] = -b[2], upper[n + i] = b[2];
+  }
+}
+
+void LiftShootingSystem::controlBounds(const ocp::NodeInfo&, VectorNd& lower,
+                                       VectorNd& upper) const {
+  lower = VectorNd::Zero(controlSize()), upper = VectorNd::Ones(controlSize());
+  if (lift_.hasExo()) lower.tail(2).setConstant(-1.);
+}
+
+VectorNd LiftShootingSystem::stateScale() const {
+  const int n = static_cast<int>(lift_.dofCount());
+  VectorNd scale = VectorNd::Ones(2 * n);
+  scale.tail(n).setConstant(2.);  // velocities up to a few rad/s
+  return scale;
+}
+
+ocp::ShootingTrajectory liftInitialGuess(const ocp::MultipleShootingProblem& problem,
+                                         const LiftModel& lift) {
+  std::vector<double> durations;
+  for (const ocp::PhaseSpec& p : problem.phases())
+    durations.push_back(p.duration_guess);
+  const int n = static_cast<int>(lift.dofCount());
+  const int nu = LiftMuscles::kMtgCount + (lift.hasExo() ? 2 : 0);
+  ocp::ShootingTrajectory guess;
+  guess.durations = durations;
+  for (int k = 0; k < problem.nodeCount(); ++k) {
+    const ocp::NodeInfo info = problem.nodeInfo(k, durations);
+    // Map node time onto the recorded time line phase by phase (phase 3 compressed).
+    const double fraction =
+        info.index_in_phase /
+        static_cast<double>(problem.phases()[static_cast<size_t>(info.phase)].intervals);
+    const int phase = info.phase;
+    const double recorded =
+        kEventTimes[phase] + fraction * (kEventTimes[phase + 1] - kEventTimes[phase]);
+    int e = 0;
+    while (e < 2 && recorded > kEventTimes[e + 1])
+      ++e;
+    const double w = (recorded - kEventTimes[e]) / (kEventTimes[e + 1] - kEventTimes[e]);
+    VectorNd pose(15);
+    for (int i = 0; i < 15; ++i)
+      pose[i] = (1. - w) * kEventPoses[e][i] + w * kEventPoses[e + 1][i];
+    VectorNd q = lift.fromHumanOnly(pose);
+    if (lift.hasExo()) {
+      const Coordinates& c = lift.coordinates();
+      const double pitch = q[c.pelvis_pitch];
+      q[c.exo_x] = q[c.pelvis_x] + std::cos(pitch) * points::pelvis_strap.x() +
+                   std::sin(pitch) * points::pelvis_strap.z();
+      q[c.exo_z] = q[c.pelvis_z] - std::sin(pitch) * points::pelvis_strap.x() +
+                   std::cos(pitch) * points::pelvis_strap.z();
+      q[c.exo_pitch] = pitch;
+      q[c.exo_hip_motor] = q[c.hip];
+      q[c.exo_lumbar_motor] = q[c.lumbar1] + q[c.lumbar2];
+      if (k == 0) q = lift.startPose();
+    }
+    VectorNd x = VectorNd::Zero(2 * n);
+    x.head(n) = q;
+    VectorNd u = VectorNd::Zero(nu);
+    u.head(LiftMuscles::kMtgCount).setConstant(0.1);
+    guess.states.push_back(x);
+    guess.controls.push_back(u);
+  }
+  return guess;
+}
+
+}  // namespace lift
+}  // namespace sinew
