@@ -256,11 +256,9 @@ VectorNd LiftModel::startPose() const {
   return hasExo() ? assembleExo(q) : q;
 }
 
-VectorNd LiftModel::assembleExo(const VectorNd& q) const {
+VectorNd LiftModel::exoGuess(const VectorNd& q) const {
   if (!hasExo()) return q;
   const Coordinates& c = coordinates_;
-  // §7.7 guess: module at the pelvis strap point with the pelvis pitch, hip
-  // motor at the hip angle, lumbar motor at the total lumbar angle.
   VectorNd guess = q;
   const double pitch = q[c.pelvis_pitch];
   guess[c.exo_x] = q[c.pelvis_x] + std::cos(pitch) * points::pelvis_strap.x() +
@@ -272,6 +270,12 @@ VectorNd LiftModel::assembleExo(const VectorNd& q) const {
   guess[c.exo_lumbar_motor] = q[c.lumbar1] + q[c.lumbar2];
   guess[c.exo_thigh_slide] = guess[c.exo_thigh_module] = 0.;
   guess[c.exo_torso_slide] = guess[c.exo_torso_module] = 0.;
+  return guess;
+}
+
+VectorNd LiftModel::assembleExo(const VectorNd& q) const {
+  if (!hasExo()) return q;
+  const VectorNd guess = exoGuess(q);
 
   // The exo welds alone, so only the exo coordinates need to move.
   ConstraintSet welds;

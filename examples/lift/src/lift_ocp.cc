@@ -365,18 +365,7 @@ ocp::ShootingTrajectory liftInitialGuess(const ocp::MultipleShootingProblem& pro
     for (int i = 0; i < 15; ++i)
       pose[i] = (1. - w) * kEventPoses[e][i] + w * kEventPoses[e + 1][i];
     VectorNd q = lift.fromHumanOnly(pose);
-    if (lift.hasExo()) {
-      const Coordinates& c = lift.coordinates();
-      const double pitch = q[c.pelvis_pitch];
-      q[c.exo_x] = q[c.pelvis_x] + std::cos(pitch) * points::pelvis_strap.x() +
-                   std::sin(pitch) * points::pelvis_strap.z();
-      q[c.exo_z] = q[c.pelvis_z] - std::sin(pitch) * points::pelvis_strap.x() +
-                   std::cos(pitch) * points::pelvis_strap.z();
-      q[c.exo_pitch] = pitch;
-      q[c.exo_hip_motor] = q[c.hip];
-      q[c.exo_lumbar_motor] = q[c.lumbar1] + q[c.lumbar2];
-      if (k == 0) q = lift.startPose();
-    }
+    if (lift.hasExo()) q = k == 0 ? lift.startPose() : lift.exoGuess(q);
     VectorNd x = VectorNd::Zero(2 * n);
     x.head(n) = q;
     VectorNd u = VectorNd::Zero(nu);

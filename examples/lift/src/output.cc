@@ -126,6 +126,15 @@ std::string JsonObject::str(int indent) const {
   return out + std::string(static_cast<size_t>(indent), ' ') + "}";
 }
 
+double parseNumber(const std::string& option, const char* text) {
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(value))
+    throw RigidBodyDynamics::Errors::RBDLInvalidParameterError(
+        "option " + option + ": expected a finite number, got '" + text + "'");
+  return value;
+}
+
 bool runPlotScript(const std::string& kind, const std::string& folder) {
   std::cout << std::flush;  // keep the program's report before the script's
 #ifdef SINEW_LIFT_PLOT_SCRIPT

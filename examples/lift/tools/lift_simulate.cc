@@ -34,15 +34,6 @@ int usage(const std::string& message) {
   return 2;
 }
 
-double number(const std::string& option, const char* text) {
-  char* end = nullptr;
-  const double value = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(value))
-    throw RigidBodyDynamics::Errors::RBDLInvalidParameterError(
-        "option " + option + ": expected a finite number, got '" + text + "'");
-  return value;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,19 +50,19 @@ int main(int argc, char** argv) {
       else if (arg == "--phase" && has_value)
         phase_name = argv[++i];
       else if (arg == "--duration" && has_value)
-        options.duration = number(arg, argv[++i]);
+        options.duration = parseNumber(arg, argv[++i]);
       else if (arg == "--static")
         activation = -1., controls_file.clear();
       else if (arg == "--activation" && has_value)
-        activation = number(arg, argv[++i]);
+        activation = parseNumber(arg, argv[++i]);
       else if (arg == "--controls" && has_value)
         controls_file = argv[++i];
       else if (arg == "--atol" && has_value)
-        options.integrator.absolute_tolerance = number(arg, argv[++i]);
+        options.integrator.absolute_tolerance = parseNumber(arg, argv[++i]);
       else if (arg == "--rtol" && has_value)
-        options.integrator.relative_tolerance = number(arg, argv[++i]);
+        options.integrator.relative_tolerance = parseNumber(arg, argv[++i]);
       else if (arg == "--sample" && has_value)
-        options.sample_interval = number(arg, argv[++i]);
+        options.sample_interval = parseNumber(arg, argv[++i]);
       else if (arg == "--out" && has_value)
         out_dir = argv[++i];
       else if (arg == "--no-plots")

@@ -33,15 +33,6 @@ int usage(const std::string& message) {
   return 2;
 }
 
-double number(const std::string& option, const char* text) {
-  char* end = nullptr;
-  const double value = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(value))
-    throw RigidBodyDynamics::Errors::RBDLInvalidParameterError(
-        "option " + option + ": expected a finite number, got '" + text + "'");
-  return value;
-}
-
 /// Reads a solution written by a previous run (nodes.csv) as a warm start.
 ocp::ShootingTrajectory readWarmStart(const std::string& dir,
                                       const ocp::MultipleShootingProblem& problem, int nx, int nu) {
@@ -84,14 +75,15 @@ int main(int argc, char** argv) {
         std::string item;
         for (int p = 0; p < 3; ++p) {
           if (!std::getline(list, item, ',')) return usage("--intervals needs N1,N2,N3");
-          settings.intervals[static_cast<size_t>(p)] = static_cast<int>(number(arg, item.c_str()));
+          settings.intervals[static_cast<size_t>(p)] =
+              static_cast<int>(parseNumber(arg, item.c_str()));
         }
       } else if (arg == "--tolerance" && has_value)
-        settings.tolerance = number(arg, argv[++i]);
+        settings.tolerance = parseNumber(arg, argv[++i]);
       else if (arg == "--max-iterations" && has_value)
-        solver_options.max_iterations = static_cast<int>(number(arg, argv[++i]));
+        solver_options.max_iterations = static_cast<int>(parseNumber(arg, argv[++i]));
       else if (arg == "--time-limit" && has_value)
-        solver_options.max_seconds = number(arg, argv[++i]);
+        solver_options.max_seconds = parseNumber(arg, argv[++i]);
       else if (arg == "--warm-start" && has_value)
         warm_start = argv[++i];
       else if (arg == "--out" && has_value)

@@ -26,43 +26,38 @@ void ShootingSystem::dynamicsJacobian(int phase, const VectorNd& x, const Vector
   dynamics(phase, x, u, xdot);
   const Eigen::Index nx = x.size(), nu = u.size();
   A.resize(nx, nx), B.resize(nx, nu);
+  // Central differences, one column per perturbed entry of x, then of u.
   VectorNd plus(nx), minus(nx), xp = x, up = u;
-  for (Eigen::Index j = 0; j < nx; ++j) {
-    const double h = 1e-6 * std::max(1., std::fabs(x[j]));
-    xp[j] = x[j] + h, dynamics(phase, xp, u, plus);
-    xp[j] = x[j] - h, dynamics(phase, xp, u, minus);
-    xp[j] = x[j];
-    A.col(j) = (plus - minus) / (2. * h);
-  }
-  for (Eigen::Index j = 0; j < nu; ++j) {
-    const double h = 1e-6 * std::max(1., std::fabs(u[j]));
-    up[j] = u[j] + h, dynamics(phase, x, up, plus);
-    up[j] = u[j] - h, dynamics(phase, x, up, minus);
-    up[j] = u[j];
-    B.col(j) = (plus - minus) / (2. * h);
-  }
+  const auto column = [&](double& entry, MatrixNd& target, Eigen::Index j) {
+    const double original = entry, h = 1e-6 * std::max(1., std::fabs(original));
+    entry = original + h, dynamics(phase, xp, up, plus);
+    entry = original - h, dynamics(phase, xp, up, minus);
+    entry = original;
+    target.col(j) = (plus - minus) / (2. * h);
+  };
+  for (Eigen::Index j = 0; j < nx; ++j)
+    column(xp[j], A, j);
+  for (Eigen::Index j = 0; j < nu; ++j)
+    column(up[j], B, j);
 }
 
 void ShootingSystem::runningCostGradient(int phase, const VectorNd& x, const VectorNd& u,
                                          VectorNd& Lx, VectorNd& Lu) {
   Lx.resize(x.size()), Lu.resize(u.size());
   VectorNd xp = x, up = u;
-  for (Eigen::Index j = 0; j < x.size(); ++j) {
-    const double h = 1e-6 * std::max(1., std::fabs(x[j]));
-    xp[j] = x[j] + h;
-    const double plus = runningCost(phase, xp, u);
-    xp[j] = x[j] - h;
-    Lx[j] = (plus - runningCost(phase, xp, u)) / (2. * h);
-    xp[j] = x[j];
-  }
-  for (Eigen::Index j = 0; j < u.size(); ++j) {
-    const double h = 1e-6 * std::max(1., std::fabs(u[j]));
-    up[j] = u[j] + h;
-    const double plus = runningCost(phase, x, up);
-    up[j] = u[j] - h;
-    Lu[j] = (plus - runningCost(phase, x, up)) / (2. * h);
-    up[j] = u[j];
-  }
+  const auto derivative = [&](double& entry) {
+    const double original = entry, h = 1e-6 * std::max(1., std::fabs(original));
+    entry = original + h;
+    const double plus = runningCost(phase, xp, up);
+    entry = original - h;
+    const double minus = runningCost(phase, xp, up);
+    entry = original;
+    return (plus - minus) / (2. * h);
+  };
+  for (Eigen::Index j = 0; j < x.size(); ++j)
+    Lx[j] = derivative(xp[j]);
+  for (Eigen::Index j = 0; j < u.size(); ++j)
+    Lu[j] = derivative(up[j]);
 }
 
 void ShootingSystem::stateBounds(const NodeInfo&, VectorNd& lower, VectorNd& upper) const {

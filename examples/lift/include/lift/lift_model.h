@@ -140,6 +140,10 @@ class LiftModel {
   /// come from the consistent state of §4.3 assembled with CalcAssemblyQ
   /// (human coordinates kept).
   VectorNd startPose() const;
+  /// The §7.7 guess of the exo coordinates from the human pose in q: module at
+  /// the pelvis strap point with the pelvis pitch, hip motor at the hip angle,
+  /// lumbar motor at the total lumbar angle, slides and module hinges at 0.
+  VectorNd exoGuess(const VectorNd& q) const;
   /// Exo coordinates consistent with the human pose (human coordinates held by
   /// large weights, exo coordinates found by CalcAssemblyQ on the exo welds),
   /// starting from the §7.7 guess. Throws if the welds cannot be closed.
