@@ -6,8 +6,13 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Shared libraries by default; -DBUILD_SHARED_LIBS=OFF for static ones. Under add_subdirectory
+# Sinew follows the parent's BUILD_SHARED_LIBS and defines no cache entry of its own.
+if(PROJECT_IS_TOP_LEVEL)
+  option(BUILD_SHARED_LIBS "Build Sinew's libraries as shared libraries (OFF: static)" ON)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
@@ -16,12 +21,21 @@ find_package(GTest QUIET)
 find_package(urdfdom QUIET)
 find_package(NLopt CONFIG QUIET)
 find_package(benchmark QUIET)
+# Under add_subdirectory only the libraries (and, on request, the tools) are built by default.
+set(_sinew_default_tests OFF)
+set(_sinew_default_benchmarks OFF)
+if(PROJECT_IS_TOP_LEVEL)
+  set(_sinew_default_tests ${GTest_FOUND})
+  set(_sinew_default_benchmarks ${benchmark_FOUND})
+endif()
 
-option(SINEW_BUILD_TESTS "Build the unit tests (needs GoogleTest)" ${GTest_FOUND})
-set(BUILD_TESTING ${SINEW_BUILD_TESTS} CACHE BOOL "Register tests with ctest" FORCE)
-option(SINEW_BUILD_BENCHMARKS "Build tests/benchmarks (needs Google Benchmark)" ${benchmark_FOUND})
-option(SINEW_BUILD_EXAMPLES "Build the examples" ON)
-option(SINEW_BUILD_PYTHON "Build the Python module (python_bindings_stub/)" ON)
+option(SINEW_BUILD_TESTS "Build the unit tests (needs GoogleTest)" ${_sinew_default_tests})
+if(PROJECT_IS_TOP_LEVEL)
+  set(BUILD_TESTING ${SINEW_BUILD_TESTS} CACHE BOOL "Register tests with ctest" FORCE)
+endif()
+option(SINEW_BUILD_BENCHMARKS "Build tests/benchmarks (needs Google Benchmark)" ${_sinew_default_benchmarks})
+option(SINEW_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+option(SINEW_BUILD_PYTHON "Build the Python module (python_bindings_stub/)" ${PROJECT_IS_TOP_LEVEL})
 option(SINEW_BUILD_ADDON_URDFREADER "Build the URDF reader add-on (needs urdfdom)" ${urdfdom_FOUND})
 option(SINEW_BUILD_ADDON_MUSCLE "Build the geometry and muscle add-ons" ON)
 option(SINEW_MUSCLE_FITTING "Build the muscle fitting toolkit (needs NLopt)" ${NLopt_FOUND})
@@ -29,6 +43,7 @@ option(SINEW_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
 option(SINEW_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
 
 include(cmake/SinewWarnings.cmake)
+include(cmake/SinewInstall.cmake)
 
 if(SINEW_FUZZ)
   # Coverage instrumentation for libFuzzer in every target of the fuzz build.
@@ -39,7 +54,11 @@ if(SINEW_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-include(CTest)
+if(PROJECT_IS_TOP_LEVEL)
+  include(CTest)
+elseif(SINEW_BUILD_TESTS)
+  enable_testing()
+endif()
 # rbdl_config.h tells user code which add-ons were built (RBDL's macros).
 set(RBDL_BUILD_ADDON_URDFREADER ${SINEW_BUILD_ADDON_URDFREADER})
 set(RBDL_BUILD_ADDON_GEOMETRY ${SINEW_BUILD_ADDON_MUSCLE})
@@ -79,6 +98,12 @@ endif()
 if(SINEW_BUILD_BENCHMARKS)
   add_subdirectory(tests/benchmarks)
 endif()
+
+add_subdirectory(docs)  # option SINEW_BUILD_DOCS (ON when doxygen is found, OFF for sanitize/fuzz)
+
+# SinewConfig.cmake, SinewConfigVersion.cmake and sinew*.pc for every component registered
+# above with sinew_install_component() (cmake/SinewInstall.cmake).
+sinew_install_package()
 
 message(STATUS "Sinew ${PROJECT_VERSION}: tests=${SINEW_BUILD_TESTS} benchmarks=${SINEW_BUILD_BENCHMARKS} "
                "examples=${SINEW_BUILD_EXAMPLES} sanitize=${SINEW_SANITIZE} urdfreader=${SINEW_BUILD_ADDON_URDFREADER} muscle=${SINEW_BUILD_ADDON_MUSCLE}")

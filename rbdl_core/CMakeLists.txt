@@ -24,6 +24,8 @@ target_include_directories(sinew_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(sinew_core PUBLIC Eigen3::Eigen)
+sinew_link_package(sinew_core PUBLIC Eigen3::Eigen FIND "Eigen3 3.4 NO_MODULE" PKG_CONFIG "eigen3 >= 3.4")
 target_compile_features(sinew_core PUBLIC cxx_std_17)
 sinew_target_warnings(sinew_core)
+sinew_install_component(sinew_core core DESCRIPTION "Sinew rigid-body dynamics (RBDL 3.3 compatible)"
+  INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include)

@@ -11,7 +11,8 @@ function(sinew_add_test name)
 endfunction()
 
 sinew_add_test(test_core_math core/test_spatial.cc core/test_model.cc)
-sinew_add_test(test_core_dynamics core/test_dynamics.cc core/test_kinematics.cc)
+sinew_add_test(test_core_dynamics core/test_dynamics.cc core/test_kinematics.cc
+               core/test_crba_reference.cc)
 sinew_add_test(test_core_errors core/test_errors.cc)
 sinew_add_test(test_core_constraints core/test_constraints.cc)
 target_include_directories(test_core_constraints PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
@@ -82,4 +83,44 @@ if(SINEW_BUILD_ADDON_MUSCLE)
   target_link_libraries(rbdl_compat_muscle PRIVATE Sinew::muscle)
   add_test(NAME rbdl_compat_muscle COMMAND rbdl_compat_muscle)
   set_tests_properties(rbdl_compat_muscle PROPERTIES PASS_REGULAR_EXPRESSION "rbdl-compat-muscle: ok")
+endif()
+
+# The optimal-control module (examples/ocp).
+if(TARGET sinew_ocp)
+  sinew_add_test(test_ocp ocp/test_ocp.cc)
+  target_link_libraries(test_ocp PRIVATE sinew_ocp)
+endif()
+
+# The lift study's models, analyses and programs (examples/lift).
+if(TARGET sinew_lift)
+  sinew_add_test(test_lift_models lift/test_lift_models.cc lift/test_lift_ocp.cc)
+  target_link_libraries(test_lift_models PRIVATE sinew_lift)
+  if(SINEW_BUILD_ADDON_URDFREADER)
+    target_link_libraries(test_lift_models PRIVATE Sinew::urdfreader)
+    target_compile_definitions(test_lift_models PRIVATE SINEW_TEST_URDFREADER)
+  endif()
+  sinew_add_test(test_lift_analysis lift/test_lift_analysis.cc)
+  target_link_libraries(test_lift_analysis PRIVATE sinew_lift)
+  target_compile_definitions(test_lift_analysis PRIVATE
+    SINEW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+endif()
+
+# Packaging (tests/consumer/run-consumer-tests): install into a temporary prefix, then a user
+# project built against the install, against this build tree, with add_subdirectory, with
+# pkg-config, and a Sinew::core user without urdfdom and NLopt. Needs the whole build (install).
+if(SINEW_INSTALL AND NOT SINEW_SANITIZE AND NOT SINEW_FUZZ AND SINEW_BUILD_ADDON_URDFREADER
+   AND SINEW_BUILD_ADDON_MUSCLE)
+  foreach(step install find-install find-build-tree add-subdirectory pkg-config core-only errors)
+    string(REPLACE "-" "_" name consumer_${step})
+    add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run-consumer-tests
+                                  ${step} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer)
+    set_tests_properties(${name} PROPERTIES LABELS consumer TIMEOUT 900
+      PASS_REGULAR_EXPRESSION "run-consumer-tests ${step}: ok")
+    if(step MATCHES "^(find-install|pkg-config|core-only|errors)$")
+      set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED sinew_consumer_install)
+    endif()
+  endforeach()
+  set_tests_properties(consumer_install PROPERTIES FIXTURES_SETUP sinew_consumer_install)
+  # It compiles Sinew's libraries in the parent project (make -j2).
+  set_tests_properties(consumer_add_subdirectory PROPERTIES PROCESSORS 2)
 endif()

@@ -13,3 +13,25 @@ if(SINEW_BUILD_ADDON_MUSCLE)
   target_link_libraries(sinew-bench-muscle PRIVATE Sinew::muscle benchmark::benchmark)
   sinew_target_warnings(sinew-bench-muscle)
 endif()
+
+# Instruction counts under callgrind (tests/benchmarks/callgrind-counts, see the README's
+# performance section). ctest runs the script on one model with few calls so that it keeps
+# working; the full table is `callgrind-counts --driver <build>/bin/sinew-callgrind-driver`.
+find_path(SINEW_VALGRIND_INCLUDE_DIR valgrind/callgrind.h)
+find_program(SINEW_VALGRIND valgrind)
+if(SINEW_BUILD_ADDON_URDFREADER AND SINEW_VALGRIND_INCLUDE_DIR)
+  add_executable(sinew-callgrind-driver callgrind_driver.cc)
+  target_link_libraries(sinew-callgrind-driver PRIVATE Sinew::core Sinew::urdfreader)
+  target_include_directories(sinew-callgrind-driver SYSTEM PRIVATE ${SINEW_VALGRIND_INCLUDE_DIR})
+  sinew_target_warnings(sinew-callgrind-driver)
+  set(_sinew_models ${PROJECT_SOURCE_DIR}/../shared/models)
+  if(BUILD_TESTING AND SINEW_VALGRIND AND NOT SINEW_SANITIZE AND EXISTS ${_sinew_models}/panda.urdf)
+    add_test(NAME callgrind_counts
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/callgrind-counts
+        --driver $<TARGET_FILE:sinew-callgrind-driver> --valgrind ${SINEW_VALGRIND}
+        --models-dir ${_sinew_models} --models panda --algorithms ABA,RNEA,CRBA,CRBA-rbdl
+        --calls 20)
+    set_tests_properties(callgrind_counts PROPERTIES LABELS "benchmark;callgrind" TIMEOUT 120
+      PASS_REGULAR_EXPRESSION "\\| panda \\(7\\) \\| CRBA-rbdl \\| [0-9.]+k \\|")
+  endif()
+endif()

@@ -1,7 +1,8 @@
 // Core benchmarks: ABA, RNEA, CRBA, NonlinearEffects and the point Jacobian
 // on generated chains and trees of 3 to 63 DoF and on the planar 12-DoF
 // human, each over 1000 seeded random states; then the cost of the argument
-// checks as a ratio against unchecked ABA measured in the same run.
+// checks as a ratio against unchecked ABA measured in the same run, and the
+// time of the RBDL form (state inside the Model) over the Data form.
 // With the URDF reader built, also on the shared robot models (urdf:panda,
 // urdf:planar_human12, urdf:solo12, urdf:anymal_c), as ../shared/README.md.
 //   sinew-bench-core [--benchmark_filter=...] [--benchmark_repetitions=...]
@@ -331,6 +332,59 @@ void reportCheckOverhead() {
             << std::endl;
 }
 
+/// RBDL form (state inside the Model) vs Data form of ABA, RNEA and CRBA on
+/// the same model, interleaved rounds of thread CPU time, median of the
+/// per-round ratio.
+void reportRbdlFormOverhead() {
+  std::vector<std::string> names;
+#ifdef SINEW_BENCH_URDF
+  for (const char* robot : {"panda", "planar_human12", "solo12", "anymal_c"}) {
+    Model probe;
+    if (loadSharedModel(robot, probe)) names.push_back(std::string("urdf:") + robot);
+  }
+#endif
+  if (names.empty()) names.push_back("planar_human12");
+  const char* algorithm_names[3] = {"ABA", "RNEA", "CRBA"};
+  std::cout << "RBDL form / Data form time (median of 15 interleaved rounds of 5000 calls):"
+            << std::endl;
+  for (const std::string& name : names) {
+    Fixture& f = fixture(name);
+    std::cout << "  " << name << ":";
+    for (int algorithm = 0; algorithm < 3; ++algorithm) {
+      std::vector<double> ratios;
+      for (int round = 0; round < 15; ++round) {
+        double t[2];
+        for (int rbdl_form = 0; rbdl_form < 2; ++rbdl_form) {
+          const double start = threadSeconds();
+          for (int sweep = 0; sweep < 5; ++sweep)
+            for (size_t i = 0; i < f.q.size(); ++i) {
+              const Model& shared = f.model;
+              if (algorithm == 0 && rbdl_form)
+                ForwardDynamics(f.model, f.q[i], f.qd[i], f.tau[i], f.out);
+              else if (algorithm == 0)
+                ForwardDynamics(shared, f.data, f.q[i], f.qd[i], f.tau[i], f.out);
+              else if (algorithm == 1 && rbdl_form)
+                InverseDynamics(f.model, f.q[i], f.qd[i], f.tau[i], f.out);
+              else if (algorithm == 1)
+                InverseDynamics(shared, f.data, f.q[i], f.qd[i], f.tau[i], f.out);
+              else if (rbdl_form)
+                CompositeRigidBodyAlgorithm(f.model, f.q[i], f.H);
+              else
+                CompositeRigidBodyAlgorithm(shared, f.data, f.q[i], f.H);
+              benchmark::DoNotOptimize(f.out.data());
+              benchmark::DoNotOptimize(f.H.data());
+            }
+          t[rbdl_form] = threadSeconds() - start;
+        }
+        ratios.push_back(t[1] / t[0]);
+      }
+      std::sort(ratios.begin(), ratios.end());
+      std::cout << " " << algorithm_names[algorithm] << " " << ratios[ratios.size() / 2];
+    }
+    std::cout << std::endl;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -340,6 +394,7 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   reportCheckOverhead();
+  reportRbdlFormOverhead();
   reportConstrainedSolvers();
   return 0;
 }

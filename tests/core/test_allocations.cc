@@ -106,6 +106,13 @@ TEST(Allocations, AlgorithmsDoNotAllocate) {
               sink3[0] += tmp[3];
             }),
             0);
+  // It also sees allocations made inside the library when that is a shared libsinew.so (whose
+  // malloc calls bind to this executable's): Model::AddBody (Model.cc) grows the model's vectors.
+  Model grown;
+  const Joint revolute(JointTypeRevoluteZ);
+  const Body link(1., Vector3d(0.5, 0., 0.), Vector3d(0.1, 0.1, 0.1));
+  EXPECT_GT(countAllocations([&] { grown.AddBody(0, Xtrans(Vector3d::Zero()), revolute, link); }),
+            0);
 }
 
 }  // namespace

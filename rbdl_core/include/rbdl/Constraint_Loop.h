@@ -1,4 +1,5 @@
-// Sinew: loop constraints (RBDL 3.3 Constraint_Loop.h).
+/// @file
+/// Loop constraints (RBDL 3.3 Constraint_Loop.h).
 #ifndef RBDL_LOOP_CONSTRAINT_H
 #define RBDL_LOOP_CONSTRAINT_H
 
@@ -12,10 +13,27 @@ namespace RigidBodyDynamics {
 /// along each constraint axis (given in P coordinates) is zero.
 ///
 /// Frames (RBDL's convention): X.r is the frame origin in body coordinates
-/// and X.E rotates frame coordinates into body coordinates.
+/// and X.E rotates frame coordinates into body coordinates. Multiplier
+/// lambda_i is the component along axis i of the spatial force that the
+/// constraint applies to the successor at the origin of S (the predecessor
+/// receives the opposite at the origin of P); see @ref conventions.
 class RBDL_DLLAPI LoopConstraint : public DataConstraint {
  public:
+  /// A loop constraint without bodies or rows; use the other constructor.
   LoopConstraint();
+  /// A one-row loop constraint; further axes with appendConstraintAxis.
+  /// Throws RBDLInvalidParameterError for a non-unit axis.
+  /// @param bodyIdPredecessor body of frame P
+  /// @param bodyIdSuccessor body of frame S
+  /// @param XPredecessor frame P on the predecessor (see the class description)
+  /// @param XSuccessor frame S on the successor
+  /// @param constraintAxisInPredessor unit spatial axis [angular; linear] in P coordinates
+  /// @param enableBaumgarteStabilization add the Baumgarte terms to gamma
+  /// @param stabilizationTimeConstant Baumgarte time constant (s)
+  /// @param loopConstraintName name (may be NULL)
+  /// @param userDefinedId user id (std::numeric_limits<unsigned int>::max() for none)
+  /// @param positionLevelConstraint the row reports a position error
+  /// @param velocityLevelConstraint the row reports a velocity error
   LoopConstraint(const unsigned int bodyIdPredecessor, const unsigned int bodyIdSuccessor,
                  const Math::SpatialTransform& XPredecessor,
                  const Math::SpatialTransform& XSuccessor,

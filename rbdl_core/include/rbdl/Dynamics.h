@@ -1,6 +1,8 @@
-// Sinew: dynamics (RBDL 3.3 Dynamics.h). Joint-space quantities are in SI
-// units (N m or N per coordinate); f_ext holds one spatial force [moment;
-// force] per body in base coordinates, acting at the base origin.
+/// @file
+/// Dynamics (RBDL 3.3 Dynamics.h). Joint-space quantities are in SI units
+/// (N m or N per coordinate); f_ext holds one spatial force [moment; force]
+/// per body (mBodies.size() entries), acting on that body, in base
+/// coordinates at the base origin.
 #ifndef RBDL_DYNAMICS_H
 #define RBDL_DYNAMICS_H
 
@@ -42,29 +44,39 @@ RBDL_DLLAPI void CalcMInvTimesTau(Model& model, const Math::VectorNd& Q, const M
                                   Math::VectorNd& QDDot, bool update_kinematics = true);
 
 // ------------------------------------------------- thread-safe Data forms
+// Same arguments, frames and units as the RBDL forms above; they write only
+// into `data` (and the outputs), allocate nothing, and any scalar T works
+// through rbdl/tpl/DynamicsTpl.h.
 
+/// Data form of InverseDynamics (RNEA): Tau = H QDDot + C - J^T f_ext.
 template <typename T>
 void InverseDynamics(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                      const Math::VectorNTpl<T>& QDot, const Math::VectorNTpl<T>& QDDot,
                      Math::VectorNTpl<T>& Tau,
                      const std::vector<Math::SpatialVectorTpl<T> >* f_ext = nullptr);
+/// Data form of NonlinearEffects: Tau = C(Q, QDot) - J^T f_ext.
 template <typename T>
 void NonlinearEffects(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                       const Math::VectorNTpl<T>& QDot, Math::VectorNTpl<T>& Tau,
                       const std::vector<Math::SpatialVectorTpl<T> >* f_ext = nullptr);
+/// Data form of the CRBA: joint-space inertia matrix H(Q); writes only the
+/// entries of coupled joints (zero H first).
 template <typename T>
 void CompositeRigidBodyAlgorithm(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                                  Math::MatrixNTpl<T>& H, bool update_kinematics = true);
+/// Data form of ForwardDynamics (ABA): QDDot = H^-1 (Tau - C + J^T f_ext).
 template <typename T>
 void ForwardDynamics(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                      const Math::VectorNTpl<T>& QDot, const Math::VectorNTpl<T>& Tau,
                      Math::VectorNTpl<T>& QDDot,
                      const std::vector<Math::SpatialVectorTpl<T> >* f_ext = nullptr);
+/// Data form of CalcMInvTimesTau: QDDot = H(Q)^-1 Tau.
 template <typename T>
 void CalcMInvTimesTau(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                       const Math::VectorNTpl<T>& Tau, Math::VectorNTpl<T>& QDDot,
                       bool update_kinematics = true);
 
+/// @cond SINEW_INSTANTIATIONS
 // The library instantiates the Data forms for double (see src/algorithms_double.cc).
 #define SINEW_DYNAMICS_INSTANTIATE(EXTERN, T)                                                     \
   EXTERN template void InverseDynamics<T>(const Model&, DataTpl<T>&, const Math::VectorNTpl<T>&,  \
@@ -85,6 +97,7 @@ void CalcMInvTimesTau(const Model& model, DataTpl<T>& data, const Math::VectorNT
                                            bool);
 
 SINEW_DYNAMICS_INSTANTIATE(extern, double)
+/// @endcond
 
 /// ForwardDynamicsLagrangian on a Data (double only; the dense solvers allocate).
 RBDL_DLLAPI void ForwardDynamicsLagrangian(const Model& model, Data& data, const Math::VectorNd& Q,

@@ -1,5 +1,6 @@
-// Sinew: joints (RBDL 3.3 Joint.h). A joint's motion subspace S holds one
-// spatial axis [angular; linear] per degree of freedom, in child coordinates.
+/// @file
+/// Joints (RBDL 3.3 Joint.h). A joint's motion subspace S holds one spatial
+/// axis [angular; linear] per degree of freedom, in child coordinates.
 #ifndef RBDL_JOINT_H
 #define RBDL_JOINT_H
 
@@ -43,47 +44,60 @@ enum JointType {
 
 /// Name and abbreviation of each JointType, indexed by the enum.
 struct JointTypeName {
-  const char* name;
-  const char* abbr;
+  const char* name;  ///< For example "RevoluteX".
+  const char* abbr;  ///< For example "REVOLUTE_X".
 };
+/// Name and abbreviation of every JointType, indexed by the enum value.
 extern RBDL_DLLAPI const JointTypeName JointMap[JointTypeCustom + 1];
 /// Names of the six unit spatial axes: Rx, Ry, Rz, Tx, Ty, Tz.
 extern RBDL_DLLAPI const char* const AxisMap[6];
 
+/// A joint: its type, its spatial axes [angular; linear] (child coordinates)
+/// and, once added to a Model, the index of its first coordinate in q.
 struct RBDL_DLLAPI Joint {
+  /// JointTypeUndefined (AddBody refuses it).
   Joint();
   /// A joint of the given type with its canonical axes. Throws
   /// RBDLInvalidParameterError for types that need axes (Revolute,
-  /// Prismatic, Custom) — use the other constructors for them.
+  /// Prismatic, Custom, 1DoF to 6DoF) — use the other constructors for them.
   Joint(JointType type);
-  /// JointTypeCustom with the given number of degrees of freedom.
+  /// JointTypeCustom with the given number of degrees of freedom (1 to 6).
   Joint(JointType type, int degreesOfFreedom);
-  /// JointTypeRevolute or JointTypePrismatic about / along `joint_axis`.
+  /// JointTypeRevolute or JointTypePrismatic about / along the unit vector
+  /// `joint_axis` (child coordinates).
   Joint(const JointType joint_type, const Math::Vector3d& joint_axis);
   /// One spatial axis: RevoluteX/Y/Z for the unit rotation axes, Prismatic
   /// when the angular part is zero, Helical otherwise (as RBDL).
   Joint(const Math::SpatialVector& axis_0);
+  /// Emulated 2-DoF joint (JointType2DoF): one single-axis joint per axis, in
+  /// this order, joined by mass-less virtual bodies when added to a Model.
   Joint(const Math::SpatialVector& axis_0, const Math::SpatialVector& axis_1);
+  /// Emulated 3-DoF joint (JointType3DoF), axes in coordinate order.
   Joint(const Math::SpatialVector& axis_0, const Math::SpatialVector& axis_1,
         const Math::SpatialVector& axis_2);
+  /// Emulated 4-DoF joint (JointType4DoF), axes in coordinate order.
   Joint(const Math::SpatialVector& axis_0, const Math::SpatialVector& axis_1,
         const Math::SpatialVector& axis_2, const Math::SpatialVector& axis_3);
+  /// Emulated 5-DoF joint (JointType5DoF), axes in coordinate order.
   Joint(const Math::SpatialVector& axis_0, const Math::SpatialVector& axis_1,
         const Math::SpatialVector& axis_2, const Math::SpatialVector& axis_3,
         const Math::SpatialVector& axis_4);
+  /// Emulated 6-DoF joint (JointType6DoF), axes in coordinate order.
   Joint(const Math::SpatialVector& axis_0, const Math::SpatialVector& axis_1,
         const Math::SpatialVector& axis_2, const Math::SpatialVector& axis_3,
         const Math::SpatialVector& axis_4, const Math::SpatialVector& axis_5);
 
   /// Checks that an axis is purely rotational or purely translational (for
   /// Helical joints both parts are allowed by the constructors); returns
-  /// true when exactly one of the two parts is non-zero.
+  /// true when exactly one of the two parts is non-zero. Throws
+  /// RBDLInvalidParameterError for a zero axis, a non-unit rotation part, or
+  /// a non-unit translation part of a pure translation.
   bool validate_spatial_axis(Math::SpatialVector& axis);
 
   /// Spatial axes of the joint, one per degree of freedom.
   std::array<Math::SpatialVector, 6> mJointAxes;
-  JointType mJointType;
-  unsigned int mDoFCount;
+  JointType mJointType;    ///< The joint type.
+  unsigned int mDoFCount;  ///< Degrees of freedom (entries in qdot).
   /// Index of the joint's first coordinate in q and qdot.
   unsigned int q_index;
   /// Index into Model::mCustomJoints for custom joints, -1 otherwise.
@@ -112,31 +126,39 @@ template <typename T>
 void jcalc_X_lambda_S(const Model& model, DataTpl<T>& data, unsigned int joint_id,
                       const Math::VectorNTpl<T>& q);
 
+/// @cond SINEW_INSTANTIATIONS
+// The double instances are compiled into the library.
 extern template void jcalc<double>(const Model&, DataTpl<double>&, unsigned int,
                                    const Math::VectorNd&, const Math::VectorNd&);
 extern template void jcalc_X_lambda_S<double>(const Model&, DataTpl<double>&, unsigned int,
                                               const Math::VectorNd&);
+/// @endcond
 
-/// A user-defined joint (RBDL's contract). jcalc must set model.X_J[joint_id],
+/// A user-defined joint (RBDL's contract), added with Model::AddBodyCustomJoint.
+/// jcalc must set model.X_J[joint_id],
 /// model.v_J[joint_id], model.c_J[joint_id] and this->S; jcalc_X_lambda_S
 /// must set model.X_lambda[joint_id] and this->S. The constructor sets
 /// mDoFCount, S (6 x mDoFCount) and d_u. Custom joints write into the Model,
 /// so they work with the RBDL-style functions (the Model's own state) and
 /// not with separate Data objects.
 struct RBDL_DLLAPI CustomJoint {
+  /// A joint without degrees of freedom; the derived constructor sets them.
   CustomJoint() : mDoFCount(0) {}
   virtual ~CustomJoint() {}
+  /// Sets model.X_J[joint_id], model.v_J[joint_id], model.c_J[joint_id] and
+  /// S for the joint's entries of q and qdot (the library then sets X_lambda).
   virtual void jcalc(Model& model, unsigned int joint_id, const Math::VectorNd& q,
                      const Math::VectorNd& qdot) = 0;
+  /// Sets model.X_lambda[joint_id] (= X_J X_T) and S for q.
   virtual void jcalc_X_lambda_S(Model& model, unsigned int joint_id, const Math::VectorNd& q) = 0;
 
-  unsigned int mDoFCount;
-  Math::SpatialTransform XJ;
-  Math::MatrixNd S;
-  Math::MatrixNd U;
-  Math::MatrixNd Dinv;
-  Math::VectorNd u;
-  Math::VectorNd d_u;
+  unsigned int mDoFCount;     ///< Degrees of freedom (1 to 6).
+  Math::SpatialTransform XJ;  ///< For the joint's own use (RBDL's member; not read by the library).
+  Math::MatrixNd S;           ///< Motion subspace, 6 x mDoFCount (child coordinates).
+  Math::MatrixNd U;           ///< Articulated-body workspace IA S (written by ForwardDynamics).
+  Math::MatrixNd Dinv;        ///< Articulated-body workspace (S^T U)^-1.
+  Math::VectorNd u;           ///< Articulated-body workspace tau - S^T pA.
+  Math::VectorNd d_u;         ///< For the joint's own use (RBDL's member; not read by the library).
 };
 
 }  // namespace RigidBodyDynamics

@@ -1,9 +1,11 @@
-// Sinew: kinematics (RBDL 3.3 Kinematics.h).
-//
-// Each function exists in RBDL's form f(Model&, ...), which uses and updates
-// the Model's own state, and in the thread-safe form f(const Model&,
-// DataTpl<T>&, ...), which writes only into the Data. Points are in metres;
-// "base coordinates" are the root frame; body_id may name a fixed body.
+/// @file
+/// Kinematics (RBDL 3.3 Kinematics.h).
+///
+/// Each function exists in RBDL's form f(Model&, ...), which uses and updates
+/// the Model's own state, and in the thread-safe form f(const Model&,
+/// DataTpl<T>&, ...), which writes only into the Data. Points are in metres;
+/// "base coordinates" are the root frame; body_id may name a fixed body.
+/// The frames of the Jacobians are listed in @ref conventions.
 #ifndef RBDL_KINEMATICS_H
 #define RBDL_KINEMATICS_H
 
@@ -90,6 +92,7 @@ RBDL_DLLAPI Math::Vector3d CalcAngularVelocityfromMatrix(const Math::Matrix3d& R
 
 /// A set of inverse-kinematics targets for InverseKinematics(model, Qinit, CS, Qres).
 struct RBDL_DLLAPI InverseKinematicsConstraintSet {
+  /// Kind of a target.
   enum ConstraintType {
     ConstraintTypePosition = 0,
     ConstraintTypeOrientation,
@@ -99,6 +102,7 @@ struct RBDL_DLLAPI InverseKinematicsConstraintSet {
     ConstraintTypePositionCoMXY
   };
 
+  /// An empty set: lambda 1e-9, max_steps 300, step_tol and constraint_tol 1e-12.
   InverseKinematicsConstraintSet();
 
   Math::MatrixNd J;              ///< Jacobian of all constraints
@@ -107,18 +111,22 @@ struct RBDL_DLLAPI InverseKinematicsConstraintSet {
   unsigned int num_constraints;  ///< number of rows
   double lambda;                 ///< damping
   unsigned int num_steps;        ///< steps taken by the last solve
-  unsigned int max_steps;
+  unsigned int max_steps;        ///< at most this many steps
+  /// The solve stops when the error norm or the step norm falls below it.
   double step_tol;
+  /// RBDL's member; not read by InverseKinematics (which stops on step_tol).
   double constraint_tol;
   double error_norm;    ///< error norm after the last solve
   double delta_q_norm;  ///< norm of the last step
 
-  std::vector<ConstraintType> constraint_type;
-  std::vector<unsigned int> body_ids;
-  std::vector<Math::Vector3d> body_points;
+  std::vector<ConstraintType> constraint_type;  ///< kind of each target
+  std::vector<unsigned int> body_ids;           ///< body of each target
+  std::vector<Math::Vector3d> body_points;      ///< point of each target (m, body coordinates)
+  /// Target position of each point (m, base coordinates).
   std::vector<Math::Vector3d> target_positions;
+  /// Target base-to-body rotation of each orientation target.
   std::vector<Math::Matrix3d> target_orientations;
-  std::vector<unsigned int> constraint_row_index;
+  std::vector<unsigned int> constraint_row_index;  ///< first row of each target in J and e
 
   /// Point of body body_id (body coordinates) at target_pos (base coordinates); 3 rows.
   unsigned int AddPointConstraint(unsigned int body_id, const Math::Vector3d& body_point,
@@ -153,52 +161,69 @@ RBDL_DLLAPI bool InverseKinematics(Model& model, const Math::VectorNd& Qinit,
                                    InverseKinematicsConstraintSet& CS, Math::VectorNd& Qres);
 
 // ------------------------------------------------- thread-safe Data forms
+// Same arguments, frames and units as the RBDL forms above; they write only
+// into `data`, and any scalar T works through rbdl/tpl/KinematicsTpl.h.
 
+/// Data form of UpdateKinematics(Model&, ...): fills data.X_lambda, X_base, v, c, a.
 template <typename T>
 void UpdateKinematics(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                       const Math::VectorNTpl<T>& QDot, const Math::VectorNTpl<T>& QDDot);
+/// Data form of UpdateKinematicsCustom: the levels whose pointer is not null.
 template <typename T>
 void UpdateKinematicsCustom(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>* Q,
                             const Math::VectorNTpl<T>* QDot, const Math::VectorNTpl<T>* QDDot);
+/// Data form: base coordinates (m) of a point given in body coordinates.
 template <typename T>
 Math::Vector3Tpl<T> CalcBodyToBaseCoordinates(const Model& model, DataTpl<T>& data,
                                               const Math::VectorNTpl<T>& Q, unsigned int body_id,
                                               const Eigen::Matrix<T, 3, 1>& body_point_position,
                                               bool update_kinematics = true);
+/// Data form: body coordinates (m) of a point given in base coordinates.
 template <typename T>
 Math::Vector3Tpl<T> CalcBaseToBodyCoordinates(const Model& model, DataTpl<T>& data,
                                               const Math::VectorNTpl<T>& Q, unsigned int body_id,
                                               const Eigen::Matrix<T, 3, 1>& base_point_position,
                                               bool update_kinematics = true);
+/// Data form: rotation E from base to body coordinates (v_body = E v_base).
 template <typename T>
 Math::Matrix3Tpl<T> CalcBodyWorldOrientation(const Model& model, DataTpl<T>& data,
                                              const Math::VectorNTpl<T>& Q,
                                              const unsigned int body_id,
                                              bool update_kinematics = true);
+/// Data form: 3 x qdot_size Jacobian of the base-coordinate linear velocity of
+/// a body point; writes only the supporting columns (zero G first).
 template <typename T>
 void CalcPointJacobian(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                        unsigned int body_id, const Eigen::Matrix<T, 3, 1>& point_position,
                        Math::MatrixNTpl<T>& G, bool update_kinematics = true);
+/// Data form: 6 x qdot_size Jacobian of [angular velocity; linear velocity
+/// of the point], base coordinates; writes only the supporting columns.
 template <typename T>
 void CalcPointJacobian6D(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                          unsigned int body_id, const Eigen::Matrix<T, 3, 1>& point_position,
                          Math::MatrixNTpl<T>& G, bool update_kinematics = true);
+/// Data form: 6 x qdot_size Jacobian of the body's spatial velocity in body
+/// coordinates; writes only the supporting columns.
 template <typename T>
 void CalcBodySpatialJacobian(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                              unsigned int body_id, Math::MatrixNTpl<T>& G,
                              bool update_kinematics = true);
+/// Data form: linear velocity (m/s, base coordinates) of a body point.
 template <typename T>
 Math::Vector3Tpl<T> CalcPointVelocity(const Model& model, DataTpl<T>& data,
                                       const Math::VectorNTpl<T>& Q, const Math::VectorNTpl<T>& QDot,
                                       unsigned int body_id,
                                       const Eigen::Matrix<T, 3, 1>& point_position,
                                       bool update_kinematics = true);
+/// Data form: [angular velocity (rad/s); linear velocity (m/s)] of a body
+/// point, base coordinates.
 template <typename T>
 Math::SpatialVectorTpl<T> CalcPointVelocity6D(const Model& model, DataTpl<T>& data,
                                               const Math::VectorNTpl<T>& Q,
                                               const Math::VectorNTpl<T>& QDot, unsigned int body_id,
                                               const Eigen::Matrix<T, 3, 1>& point_position,
                                               bool update_kinematics = true);
+/// Data form: classical linear acceleration (m/s^2, base coordinates) of a body point.
 template <typename T>
 Math::Vector3Tpl<T> CalcPointAcceleration(const Model& model, DataTpl<T>& data,
                                           const Math::VectorNTpl<T>& Q,
@@ -206,12 +231,15 @@ Math::Vector3Tpl<T> CalcPointAcceleration(const Model& model, DataTpl<T>& data,
                                           const Math::VectorNTpl<T>& QDDot, unsigned int body_id,
                                           const Eigen::Matrix<T, 3, 1>& point_position,
                                           bool update_kinematics = true);
+/// Data form: [angular acceleration; classical linear acceleration] of a
+/// body point, base coordinates.
 template <typename T>
 Math::SpatialVectorTpl<T> CalcPointAcceleration6D(
     const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
     const Math::VectorNTpl<T>& QDot, const Math::VectorNTpl<T>& QDDot, unsigned int body_id,
     const Eigen::Matrix<T, 3, 1>& point_position, bool update_kinematics = true);
 
+/// @cond SINEW_INSTANTIATIONS
 // The library instantiates the Data forms for double (see src/algorithms_double.cc).
 #define SINEW_KINEMATICS_INSTANTIATE(EXTERN, T)                                                    \
   EXTERN template void UpdateKinematics<T>(const Model&, DataTpl<T>&, const Math::VectorNTpl<T>&,  \
@@ -251,6 +279,7 @@ Math::SpatialVectorTpl<T> CalcPointAcceleration6D(
       const Math::VectorNTpl<T>&, unsigned int, const Eigen::Matrix<T, 3, 1>&, bool);
 
 SINEW_KINEMATICS_INSTANTIATE(extern, double)
+/// @endcond
 
 }  // namespace RigidBodyDynamics
 

@@ -1,12 +1,13 @@
-// Sinew: the multibody model (RBDL 3.3 Model.h) and its Data.
-//
-// Model/Data split: DataTpl<T> holds everything an algorithm writes (joint
-// transforms, velocities, accelerations, articulated inertias, ...), for a
-// scalar T. Model holds the topology and the inertial parameters and, for
-// RBDL compatibility, inherits one DataTpl<double>: RBDL code reads
-// model.v, model.X_base, ... exactly as before, and the RBDL signatures
-// f(Model&, ...) call f(model, model_as_data, ...). Threads that share one
-// Model each own a Data: f(const Model&, Data&, ...) writes only into Data.
+/// @file
+/// The multibody model (RBDL 3.3 Model.h) and its Data.
+///
+/// Model/Data split: DataTpl<T> holds everything an algorithm writes (joint
+/// transforms, velocities, accelerations, articulated inertias, ...), for a
+/// scalar T. Model holds the topology and the inertial parameters and, for
+/// RBDL compatibility, inherits one DataTpl<double>: RBDL code reads
+/// model.v, model.X_base, ... exactly as before, and the RBDL signatures
+/// f(Model&, ...) call f(model, model_as_data, ...). Threads that share one
+/// Model each own a Data: f(const Model&, Data&, ...) writes only into Data.
 #ifndef RBDL_MODEL_H
 #define RBDL_MODEL_H
 
@@ -26,73 +27,115 @@ namespace RigidBodyDynamics {
 /// automatic-differentiation scalar). All vectors are indexed by body id.
 template <typename T>
 struct DataTpl {
-  typedef T Scalar;
-  typedef Math::SpatialVectorTpl<T> SpatialVector;
-  typedef Math::SpatialMatrixTpl<T> SpatialMatrix;
-  typedef Math::SpatialTransformTpl<T> SpatialTransform;
-  typedef Math::SpatialRigidBodyInertiaTpl<T> SpatialRigidBodyInertia;
-  typedef Math::Vector3Tpl<T> Vector3;
-  typedef Math::Matrix3Tpl<T> Matrix3;
-  typedef Eigen::Matrix<T, 6, 3> Matrix63;
-  typedef Math::VectorNTpl<T> VectorN;
+  typedef T Scalar;                                                     ///< The scalar type.
+  typedef Math::SpatialVectorTpl<T> SpatialVector;                      ///< Spatial vector over T.
+  typedef Math::SpatialMatrixTpl<T> SpatialMatrix;                      ///< Spatial matrix over T.
+  typedef Math::SpatialTransformTpl<T> SpatialTransform;                ///< Transform over T.
+  typedef Math::SpatialRigidBodyInertiaTpl<T> SpatialRigidBodyInertia;  ///< Inertia over T.
+  typedef Math::Vector3Tpl<T> Vector3;                                  ///< 3-vector over T.
+  typedef Math::Matrix3Tpl<T> Matrix3;                                  ///< 3x3 matrix over T.
+  typedef Eigen::Matrix<T, 6, 3> Matrix63;                              ///< 6x3 matrix over T.
+  typedef Math::VectorNTpl<T> VectorN;  ///< Dynamic-size vector over T.
 
+  /// An empty Data; call resize(model) before use.
   DataTpl() = default;
   /// Sizes every member for `model` (allocates; the algorithms then do not).
   explicit DataTpl(const Model& model) { resize(model); }
+  /// Sizes every member for `model` and sets the motion subspaces S and
+  /// multdof3_S of the built-in joints and the composite inertias Ic to I.
+  /// Call it again after the model gains bodies.
   void resize(const Model& model);
 
-  /// Spatial velocity and acceleration of each body (body coordinates).
+  /// Spatial velocity of each body (body coordinates).
   std::vector<SpatialVector> v, a;
-  /// Joint velocity S qdot and bias acceleration dS/dt qdot (child coordinates).
+  /// @var a
+  /// Spatial acceleration of each body (body coordinates): the true
+  /// acceleration after UpdateKinematics (a[0] = 0); after InverseDynamics
+  /// and ForwardDynamics it includes the fictitious base acceleration
+  /// a[0] = [0; -gravity] (Featherstone section 5.3).
+
+  /// Joint velocity S qdot of each joint (child coordinates).
   std::vector<SpatialVector> v_J, c_J;
+  /// @var c_J
+  /// Joint bias acceleration dS/dt qdot of each joint (child coordinates).
+
   /// Motion subspace of 1-DoF joints.
   std::vector<SpatialVector> S;
   /// Motion subspace of 3-DoF joints.
   std::vector<Matrix63> multdof3_S;
-  /// Joint transform, parent-to-child transform X_J X_T, and base-to-body transform.
+  /// Joint transform X_J(q) of each joint (joint frame to child frame).
   std::vector<SpatialTransform> X_J, X_lambda, X_base;
+  /// @var X_lambda
+  /// Transform from the parent body's frame to each body's frame, X_J X_T.
+  /// @var X_base
+  /// Transform from base coordinates to each body's frame.
 
-  // Articulated-body algorithm (Featherstone Table 7.1).
+  /// Velocity-product acceleration c = c_J + v x v_J of each body (body coordinates).
   std::vector<SpatialVector> c, pA, U;
+  /// @var pA
+  /// Articulated-body bias force of each body (Featherstone Table 7.1, body coordinates).
+  /// @var U
+  /// Articulated-body algorithm, 1-DoF joints: U = IA S.
+
+  /// Articulated-body inertias (body coordinates).
   std::vector<SpatialMatrix> IA;
+  /// Articulated-body algorithm, 1-DoF joints: d = S^T U.
   VectorN d, u;
+  /// @var u
+  /// Articulated-body algorithm, 1-DoF joints: u = tau - S^T pA.
+
+  /// Articulated-body algorithm, 3-DoF joints: U = IA S.
   std::vector<Matrix63> multdof3_U;
+  /// Articulated-body algorithm, 3-DoF joints: (S^T U)^-1.
   std::vector<Matrix3> multdof3_Dinv;
+  /// Articulated-body algorithm, 3-DoF joints: tau - S^T pA.
   std::vector<Vector3> multdof3_u;
 
   /// Body forces of the recursive Newton-Euler algorithm (body coordinates).
   std::vector<SpatialVector> f;
-  /// Composite inertias (CRBA) and composite momenta.
+  /// Composite rigid-body inertias of the subtrees (CRBA, body coordinates).
   std::vector<SpatialRigidBodyInertia> Ic;
+  /// Composite momenta (RBDL's member; sized, not used by the algorithms).
   std::vector<SpatialVector> hc, hdotc;
+  /// @var hdotc
+  /// Rates of the composite momenta (RBDL's member; sized, not used by the algorithms).
 };
 
+/// The Data of the double algorithms, as used with the thread-safe forms.
 typedef DataTpl<double> Data;
 
+/// The multibody model: a tree of bodies connected by joints, with RBDL
+/// 3.3's members. It inherits a Data, the state of the RBDL-style functions.
 struct RBDL_DLLAPI Model : public DataTpl<double> {
+  /// A model with only the mass-less root body 0 ("ROOT"), no degrees of
+  /// freedom and gravity (0, -9.81, 0).
   Model();
 
-  // Topology. lambda[i] is the parent of body i, mu[i] its children.
+  /// Parent body of each body (lambda[0] = 0), movable bodies only.
   std::vector<unsigned int> lambda;
   /// Parent of each degree of freedom, 1-based (0 = none), size dof_count + 1:
   /// the expanded parent array of Featherstone section 6.5.
   std::vector<unsigned int> lambda_q;
+  /// Children of each body.
   std::vector<std::vector<unsigned int> > mu;
 
-  unsigned int dof_count;
+  unsigned int dof_count;  ///< Number of degrees of freedom.
+  /// Size of q: dof_count plus one w entry per spherical joint.
   unsigned int q_size;
-  unsigned int qdot_size;
+  unsigned int qdot_size;  ///< Size of qdot, qddot and tau (= dof_count).
+  /// Id returned by the last AddBody (the parent used by AppendBody).
   unsigned int previously_added_body_id;
 
   /// Gravity (m/s^2, base coordinates); default (0, -9.81, 0).
   Math::Vector3d gravity;
 
+  /// Joint of each movable body, indexed by body id (mJoints[0] is undefined).
   std::vector<Joint> mJoints;
   /// Joint indices grouped by joint type.
   std::vector<unsigned int> mJointUpdateOrder;
   /// Fixed transform from the parent body's frame to each joint's frame.
   std::vector<Math::SpatialTransform> X_T;
-  unsigned int mFixedJointCount;
+  unsigned int mFixedJointCount;  ///< Number of fixed bodies.
   /// Index in q of the w component of each spherical joint's quaternion.
   std::vector<unsigned int> multdof3_w_index;
   /// User-owned custom joints (RBDL semantics: the Model does not delete them).
@@ -101,10 +144,14 @@ struct RBDL_DLLAPI Model : public DataTpl<double> {
   /// Spatial inertia of each body in its own frame.
   std::vector<Math::SpatialRigidBodyInertia> I;
 
+  /// Bodies attached by fixed joints; id = fixed_body_discriminator + index.
   std::vector<FixedBody> mFixedBodies;
   /// Ids of fixed bodies start here.
   unsigned int fixed_body_discriminator;
+  /// Movable bodies indexed by id (mBodies[0] is the mass-less root), with
+  /// the inertia of their fixed bodies merged in.
   std::vector<Body> mBodies;
+  /// Body names (movable and fixed) to ids; "ROOT" is 0.
   std::map<std::string, unsigned int> mBodyNameMap;
 
   /// Adds `body` to `parent_id` through `joint`, whose frame is `joint_frame`
@@ -113,6 +160,8 @@ struct RBDL_DLLAPI Model : public DataTpl<double> {
   /// parent, a duplicate name, an undefined joint or invalid inertia.
   unsigned int AddBody(const unsigned int parent_id, const Math::SpatialTransform& joint_frame,
                        const Joint& joint, const Body& body, std::string body_name = "");
+  /// AddBody for a JointTypeSpherical joint; throws
+  /// RBDLInvalidParameterError for any other joint type.
   unsigned int AddBodySphericalJoint(const unsigned int parent_id,
                                      const Math::SpatialTransform& joint_frame, const Joint& joint,
                                      const Body& body, std::string body_name = "");
@@ -134,11 +183,13 @@ struct RBDL_DLLAPI Model : public DataTpl<double> {
   }
   /// Name of a body (movable or fixed), "" if it has none.
   std::string GetBodyName(unsigned int body_id) const;
+  /// True if body_id is the id of a fixed body of this model.
   bool IsFixedBodyId(unsigned int body_id) const {
     return body_id >= fixed_body_discriminator &&
            body_id < std::numeric_limits<unsigned int>::max() &&
            body_id - fixed_body_discriminator < mFixedBodies.size();
   }
+  /// True for the id of a movable body (not the root 0) or of a fixed body.
   bool IsBodyId(unsigned int id) const {
     if (id > 0 && id < mBodies.size()) return true;
     return IsFixedBodyId(id);
@@ -155,17 +206,26 @@ struct RBDL_DLLAPI Model : public DataTpl<double> {
   /// Writes the quaternion of spherical joint i into Q.
   void SetQuaternion(unsigned int i, const Math::Quaternion& quat, Math::VectorNd& Q) const;
 
-  /// Recomputes I[id] (and Ic[id]) from mBodies[id].
+  /// Recomputes I[id] (and Ic[id]) from mBodies[id] of a movable body after
+  /// mBodies[id] was changed; throws RBDLInvalidParameterError for other ids
+  /// or an invalid body.
   void UpdateInertiaMatrixForBody(const unsigned int id);
+  /// Sets the mass (kg) of movable body id (the other parameters unchanged).
   void SetBodyMass(const unsigned int id, const double mass);
-  /// @param inertia rotational inertia about the centre of mass (kg m^2).
+  /// Sets the rotational inertia about the centre of mass (kg m^2, body axes)
+  /// of movable body id.
   void SetBodyInertia(const unsigned int id, const Math::Matrix3d& inertia);
+  /// Sets the centre of mass (m, body coordinates) of movable body id.
   void SetBodyCenterOfMass(const unsigned int id, const Math::Vector3d& com);
+  /// Sets mass (kg), inertia about the centre of mass (kg m^2) and centre of
+  /// mass (m, body coordinates) of movable body id and updates I[id].
+  /// Throws RBDLInvalidParameterError for a fixed or unknown id or invalid values.
   void SetBodyInertialParameters(const unsigned int id, const double mass,
                                  const Math::Matrix3d& inertia, const Math::Vector3d& com);
 
   /// The Model's own state, which the RBDL-style functions use.
   Data& internalData() { return *this; }
+  /// The Model's own state (read-only).
   const Data& internalData() const { return *this; }
 
  private:

@@ -1,7 +1,8 @@
-// Sinew: unit quaternions (RBDL 3.3 Quaternion.h). Storage is (x, y, z, w).
-// A quaternion describes the orientation of a body frame in its parent;
-// toMatrix() returns the coordinate transform E (parent to body), the
-// transpose of the active rotation, as RBDL does.
+/// @file
+/// Unit quaternions (RBDL 3.3 Quaternion.h). Storage is (x, y, z, w).
+/// A quaternion describes the orientation of a body frame in its parent;
+/// toMatrix() returns the coordinate transform E (parent to body), the
+/// transpose of the active rotation, as RBDL does.
 #ifndef RBDL_QUATERNION_H
 #define RBDL_QUATERNION_H
 
@@ -23,14 +24,21 @@ inline Eigen::Matrix<S, 3, 3> QuaternionToMatrixTpl(const S& x, const S& y, cons
   return E;
 }
 
+/// Quaternion stored as (x, y, z, w) = (axis sin(angle / 2), cos(angle / 2)):
+/// the orientation of a body frame relative to its parent.
 class Quaternion : public Vector4d {
  public:
+  /// The identity (0, 0, 0, 1).
   Quaternion() : Vector4d(0., 0., 0., 1.) {}
+  /// From the 4-vector (x, y, z, w).
   Quaternion(const Vector4d& vec4) : Vector4d(vec4) {}
+  /// From the components x, y, z (vector part) and w (scalar part).
   Quaternion(double x, double y, double z, double w) : Vector4d(x, y, z, w) {}
+  /// From any Eigen expression with four entries (x, y, z, w).
   template <typename OtherDerived>
   Quaternion(const Eigen::MatrixBase<OtherDerived>& other) : Vector4d(other) {}
 
+  /// Every component multiplied by s (not normalised).
   Quaternion operator*(const double& s) const {
     return Quaternion((*this)[0] * s, (*this)[1] * s, (*this)[2] * s, (*this)[3] * s);
   }
@@ -42,6 +50,7 @@ class Quaternion : public Vector4d {
     return Quaternion(w1 * x2 + w2 * x1 + y1 * z2 - z1 * y2, w1 * y2 + w2 * y1 + z1 * x2 - x1 * z2,
                       w1 * z2 + w2 * z1 + x1 * y2 - y1 * x2, w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2);
   }
+  /// this = this * q.
   Quaternion& operator*=(const Quaternion& q) {
     *this = (*this) * q;
     return *this;
@@ -131,6 +140,7 @@ class Quaternion : public Vector4d {
     return QuaternionToMatrixTpl<double>((*this)[0], (*this)[1], (*this)[2], (*this)[3]);
   }
 
+  /// (-x, -y, -z, w): the inverse rotation of a unit quaternion.
   Quaternion conjugate() const {
     return Quaternion(-(*this)[0], -(*this)[1], -(*this)[2], (*this)[3]);
   }

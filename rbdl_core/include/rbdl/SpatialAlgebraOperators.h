@@ -1,9 +1,10 @@
-// Sinew: spatial algebra (Featherstone 2008, chapter 2), RBDL 3.3 names.
-//
-// Spatial vectors are [angular; linear]. A SpatialTransform X = (E, r) is the
-// coordinate transform B_X_A from frame A to frame B, where E rotates A
-// coordinates into B coordinates and r is the origin of B expressed in A
-// (Featherstone Table 2.2: X = [E 0; -E rx E]).
+/// @file
+/// Spatial algebra (Featherstone 2008, chapter 2) with RBDL 3.3's names.
+///
+/// Spatial vectors are [angular; linear]. A SpatialTransform X = (E, r) is the
+/// coordinate transform B_X_A from frame A to frame B, where E rotates A
+/// coordinates into B coordinates and r is the origin of B expressed in A
+/// (Featherstone Table 2.2: X = [E 0; -E rx E]). See @ref conventions.
 #ifndef RBDL_SPATIALALGEBRAOPERATORS_H
 #define RBDL_SPATIALALGEBRAOPERATORS_H
 
@@ -23,24 +24,29 @@ inline Eigen::Matrix<S, 3, 3> VectorCrossMatrixTpl(const Eigen::Matrix<S, 3, 1>&
   return m;
 }
 
+/// Skew-symmetric cross-product matrix of a double 3-vector.
 inline Matrix3d VectorCrossMatrix(const Vector3d& vector) {
   return VectorCrossMatrixTpl<double>(vector);
 }
 
 /// Rigid-body spatial inertia about the origin of its frame: mass m,
 /// first moment h = m * com, and the rotational inertia about the origin
-/// stored by its lower triangle (Featherstone eq. 2.63).
+/// stored by its lower triangle (Featherstone equation 2.63).
 template <typename S>
 struct SpatialRigidBodyInertiaTpl {
-  typedef Eigen::Matrix<S, 3, 1> Vec3;
-  typedef Eigen::Matrix<S, 3, 3> Mat3;
-  typedef Eigen::Matrix<S, 6, 1> SVec;
-  typedef Eigen::Matrix<S, 6, 6> SMat;
+  typedef Eigen::Matrix<S, 3, 1> Vec3;  ///< 3-vector over S.
+  typedef Eigen::Matrix<S, 3, 3> Mat3;  ///< 3x3 matrix over S.
+  typedef Eigen::Matrix<S, 6, 1> SVec;  ///< Spatial vector over S.
+  typedef Eigen::Matrix<S, 6, 6> SMat;  ///< Spatial matrix over S.
 
-  S m;
-  Vec3 h;
+  S m;     ///< Mass (kg).
+  Vec3 h;  ///< First moment of mass, m * centre of mass (kg m, frame coordinates).
+  /// @{
+  /// Lower triangle of the rotational inertia about the frame origin (kg m^2).
   S Ixx, Iyx, Iyy, Izx, Izy, Izz;
+  /// @}
 
+  /// Zero inertia.
   SpatialRigidBodyInertiaTpl()
       : m(0), h(Vec3::Zero()), Ixx(0), Iyx(0), Iyy(0), Izx(0), Izy(0), Izz(0) {}
   /// @param mass kg; @param com_mass h = mass * com (kg m); @param inertia
@@ -54,17 +60,20 @@ struct SpatialRigidBodyInertiaTpl {
         Izx(inertia(2, 0)),
         Izy(inertia(2, 1)),
         Izz(inertia(2, 2)) {}
+  /// From the members: mass m (kg), first moment h (kg m) and the lower
+  /// triangle of the rotational inertia about the frame origin (kg m^2).
   SpatialRigidBodyInertiaTpl(const S& m, const Vec3& h, const S& Ixx, const S& Iyx, const S& Iyy,
                              const S& Izx, const S& Izy, const S& Izz)
       : m(m), h(h), Ixx(Ixx), Iyx(Iyx), Iyy(Iyy), Izx(Izx), Izy(Izy), Izz(Izz) {}
 
-  /// Converts the scalar type (e.g. double model parameters to an AD scalar).
+  /// Converts the scalar type (for example double model parameters to an AD scalar).
   template <typename T>
   SpatialRigidBodyInertiaTpl<T> cast() const {
     return SpatialRigidBodyInertiaTpl<T>(T(m), h.template cast<T>(), T(Ixx), T(Iyx), T(Iyy), T(Izx),
                                          T(Izy), T(Izz));
   }
 
+  /// The symmetric rotational inertia about the frame origin (kg m^2).
   Mat3 inertia() const {
     Mat3 I;
     I << Ixx, Iyx, Izx, Iyx, Iyy, Izy, Izx, Izy, Izz;
@@ -84,10 +93,12 @@ struct SpatialRigidBodyInertiaTpl {
     return f;
   }
 
+  /// Inertia of the two bodies rigidly joined (both in the same frame).
   SpatialRigidBodyInertiaTpl operator+(const SpatialRigidBodyInertiaTpl& rbi) const {
     return SpatialRigidBodyInertiaTpl(m + rbi.m, h + rbi.h, Ixx + rbi.Ixx, Iyx + rbi.Iyx,
                                       Iyy + rbi.Iyy, Izx + rbi.Izx, Izy + rbi.Izy, Izz + rbi.Izz);
   }
+  /// Adds rbi (same frame) to this inertia.
   SpatialRigidBodyInertiaTpl& operator+=(const SpatialRigidBodyInertiaTpl& rbi) {
     m += rbi.m;
     h += rbi.h;
@@ -112,13 +123,14 @@ struct SpatialRigidBodyInertiaTpl {
     Izz = Ic(2, 2);
   }
 
-  /// The 6x6 matrix [I_O, hx; hx^T, m 1] (Featherstone eq. 2.63).
+  /// The 6x6 matrix [I_O, hx; hx^T, m 1] (Featherstone equation 2.63).
   SMat toMatrix() const {
     SMat result;
     setSpatialMatrix(result);
     return result;
   }
 
+  /// Writes toMatrix() into mat.
   void setSpatialMatrix(SMat& mat) const {
     mat.template topLeftCorner<3, 3>() = inertia();
     mat.template topRightCorner<3, 3>() = VectorCrossMatrixTpl<S>(h);
@@ -135,23 +147,28 @@ struct SpatialRigidBodyInertiaTpl {
   }
 };
 
+/// RBDL's spatial rigid-body inertia (double).
 typedef SpatialRigidBodyInertiaTpl<double> SpatialRigidBodyInertia;
 
-/// Plücker coordinate transform B_X_A = (E, r), Featherstone Table 2.2.
+/// Plücker coordinate transform B_X_A = (E, r) from frame A to frame B,
+/// Featherstone Table 2.2: X = [E 0; -E rx E] for motion vectors.
 template <typename S>
 struct SpatialTransformTpl {
-  typedef Eigen::Matrix<S, 3, 1> Vec3;
-  typedef Eigen::Matrix<S, 3, 3> Mat3;
-  typedef Eigen::Matrix<S, 6, 1> SVec;
-  typedef Eigen::Matrix<S, 6, 6> SMat;
+  typedef Eigen::Matrix<S, 3, 1> Vec3;  ///< 3-vector over S.
+  typedef Eigen::Matrix<S, 3, 3> Mat3;  ///< 3x3 matrix over S.
+  typedef Eigen::Matrix<S, 6, 1> SVec;  ///< Spatial vector over S.
+  typedef Eigen::Matrix<S, 6, 6> SMat;  ///< Spatial matrix over S.
 
-  Matrix3Tpl<S> E;
-  Vector3Tpl<S> r;
+  Matrix3Tpl<S> E;  ///< Rotates A coordinates into B coordinates (v_B = E v_A).
+  Vector3Tpl<S> r;  ///< Origin of B in A coordinates (m).
 
+  /// The identity transform.
   SpatialTransformTpl() : E(Mat3::Identity()), r(Vec3::Zero()) {}
+  /// The transform with E = rotation and r = translation (origin of B in A coordinates).
   SpatialTransformTpl(const Mat3& rotation, const Vec3& translation)
       : E(rotation), r(translation) {}
 
+  /// The same transform with scalar T.
   template <typename T>
   SpatialTransformTpl<T> cast() const {
     return SpatialTransformTpl<T>(E.template cast<T>(), r.template cast<T>());
@@ -196,15 +213,22 @@ struct SpatialTransformTpl {
 
   /// Transforms a rigid-body inertia from frame B back to frame A: X^T I X.
   SpatialRigidBodyInertiaTpl<S> applyTranspose(const SpatialRigidBodyInertiaTpl<S>& rbi) const {
+    // I_A = E^T I E - rx (E^T h)x - (h_A)x rx; with a x b x = b a^T - (a.b) 1
+    // the cross terms are -h r^T - r h_A^T + (r.h + r.h_A) 1 (h = E^T h_B),
+    // so only the lower triangle of E^T I E needs products.
     const Vec3 E_T_h = E.transpose() * rbi.h;
     const Vec3 h_A = E_T_h + rbi.m * r;
-    const Mat3 rx = VectorCrossMatrixTpl<S>(r);
-    return SpatialRigidBodyInertiaTpl<S>(rbi.m, h_A,
-                                         E.transpose() * rbi.inertia() * E -
-                                             rx * VectorCrossMatrixTpl<S>(E_T_h) -
-                                             VectorCrossMatrixTpl<S>(h_A) * rx);
+    const Mat3 IE = rbi.inertia() * E;
+    const S diagonal = r.dot(E_T_h) + r.dot(h_A);
+    auto entry = [&](int a, int b) {
+      return S(E.col(a).dot(IE.col(b)) - E_T_h[a] * r[b] - r[a] * h_A[b]);
+    };
+    return SpatialRigidBodyInertiaTpl<S>(rbi.m, h_A, entry(0, 0) + diagonal, entry(1, 0),
+                                         entry(1, 1) + diagonal, entry(2, 0), entry(2, 1),
+                                         entry(2, 2) + diagonal);
   }
 
+  /// The motion transform X = [E 0; -E rx E] as a 6x6 matrix.
   SMat toMatrix() const {
     SMat result;
     const Mat3 Erx = E * VectorCrossMatrixTpl<S>(r);
@@ -226,6 +250,7 @@ struct SpatialTransformTpl {
     return result;
   }
 
+  /// X^T = [E^T -(E rx)^T; 0 E^T], which maps forces from B back to A.
   SMat toMatrixTranspose() const {
     SMat result;
     const Mat3 Erx = E * VectorCrossMatrixTpl<S>(r);
@@ -236,12 +261,14 @@ struct SpatialTransformTpl {
     return result;
   }
 
+  /// The transform A_X_B from B back to A.
   SpatialTransformTpl inverse() const { return SpatialTransformTpl(E.transpose(), -(E * r)); }
 
   /// Composition: (X1 * X2) v == X1 (X2 v).
   SpatialTransformTpl operator*(const SpatialTransformTpl& XT) const {
     return SpatialTransformTpl(E * XT.E, XT.r + XT.E.transpose() * r);
   }
+  /// this = this * XT.
   SpatialTransformTpl& operator*=(const SpatialTransformTpl& XT) {
     r = XT.r + XT.E.transpose() * r;
     E = E * XT.E;
@@ -249,8 +276,10 @@ struct SpatialTransformTpl {
   }
 };
 
+/// RBDL's spatial transform (double).
 typedef SpatialTransformTpl<double> SpatialTransform;
 
+/// Prints the members m, h and the six inertia entries.
 inline std::ostream& operator<<(std::ostream& output, const SpatialRigidBodyInertia& rbi) {
   output << "rbi.m = " << rbi.m << std::endl;
   output << "rbi.h = " << rbi.h.transpose() << std::endl;
@@ -260,6 +289,7 @@ inline std::ostream& operator<<(std::ostream& output, const SpatialRigidBodyIner
   return output;
 }
 
+/// Prints E and r.
 inline std::ostream& operator<<(std::ostream& output, const SpatialTransform& X) {
   output << "X.E = " << std::endl << X.E << std::endl;
   output << "X.r = " << X.r.transpose();
@@ -283,7 +313,7 @@ inline Eigen::Matrix<S, 3, 3> RotationTpl(const S& angle, const Eigen::Matrix<S,
   return E;
 }
 
-/// Coordinate rotation about the x, y or z axis (Featherstone eq. 2.19).
+/// Coordinate rotation about the x, y or z axis (Featherstone equation 2.19).
 template <typename S>
 inline Eigen::Matrix<S, 3, 3> RotationAboutAxisTpl(int axis, const S& angle) {
   using std::cos;
@@ -301,23 +331,29 @@ inline Eigen::Matrix<S, 3, 3> RotationAboutAxisTpl(int axis, const S& angle) {
   return E;
 }
 
+/// Transform into a frame rotated by angle_rad (rad) about the unit axis
+/// (A coordinates); E = RotationTpl(angle_rad, axis), r = 0.
 inline SpatialTransform Xrot(double angle_rad, const Vector3d& axis) {
   return SpatialTransform(RotationTpl<double>(angle_rad, axis), Vector3d::Zero());
 }
+/// Transform into a frame rotated by xrot (rad) about x: E = rotx(xrot), r = 0.
 inline SpatialTransform Xrotx(double xrot) {
   return SpatialTransform(RotationAboutAxisTpl<double>(0, xrot), Vector3d::Zero());
 }
+/// Transform into a frame rotated by yrot (rad) about y: E = roty(yrot), r = 0.
 inline SpatialTransform Xroty(double yrot) {
   return SpatialTransform(RotationAboutAxisTpl<double>(1, yrot), Vector3d::Zero());
 }
+/// Transform into a frame rotated by zrot (rad) about z: E = rotz(zrot), r = 0.
 inline SpatialTransform Xrotz(double zrot) {
   return SpatialTransform(RotationAboutAxisTpl<double>(2, zrot), Vector3d::Zero());
 }
+/// Transform into a frame with the same axes and origin r (m, A coordinates).
 inline SpatialTransform Xtrans(const Vector3d& r) {
   return SpatialTransform(Matrix3d::Identity(), r);
 }
 
-/// Motion cross-product matrix v x (Featherstone eq. 2.31).
+/// Motion cross-product matrix v x (Featherstone equation 2.31).
 inline SpatialMatrix crossm(const SpatialVector& v) {
   SpatialMatrix m;
   m.topLeftCorner<3, 3>() = VectorCrossMatrix(v.head<3>());
@@ -327,7 +363,7 @@ inline SpatialMatrix crossm(const SpatialVector& v) {
   return m;
 }
 
-/// Motion cross product of two motion vectors, v1 x v2 (Featherstone eq. 2.31).
+/// Motion cross product of two motion vectors, v1 x v2 (Featherstone equation 2.31).
 template <typename S>
 inline Eigen::Matrix<S, 6, 1> crossmTpl(const Eigen::Matrix<S, 6, 1>& v1,
                                         const Eigen::Matrix<S, 6, 1>& v2) {
@@ -338,11 +374,12 @@ inline Eigen::Matrix<S, 6, 1> crossmTpl(const Eigen::Matrix<S, 6, 1>& v1,
       w1.cross(v2.template tail<3>()) + v1.template tail<3>().cross(v2.template head<3>());
   return r;
 }
+/// Motion cross product v1 x v2 of two double motion vectors.
 inline SpatialVector crossm(const SpatialVector& v1, const SpatialVector& v2) {
   return crossmTpl<double>(v1, v2);
 }
 
-/// Force cross-product matrix v x* = -(v x)^T (Featherstone eq. 2.32).
+/// Force cross-product matrix v x* = -(v x)^T (Featherstone equation 2.32).
 inline SpatialMatrix crossf(const SpatialVector& v) {
   SpatialMatrix m;
   m.topLeftCorner<3, 3>() = VectorCrossMatrix(v.head<3>());
@@ -352,7 +389,7 @@ inline SpatialMatrix crossf(const SpatialVector& v) {
   return m;
 }
 
-/// Force cross product v x* f (Featherstone eq. 2.32).
+/// Force cross product v x* f (Featherstone equation 2.32).
 template <typename S>
 inline Eigen::Matrix<S, 6, 1> crossfTpl(const Eigen::Matrix<S, 6, 1>& v,
                                         const Eigen::Matrix<S, 6, 1>& f) {
@@ -363,6 +400,7 @@ inline Eigen::Matrix<S, 6, 1> crossfTpl(const Eigen::Matrix<S, 6, 1>& v,
   r.template tail<3>() = w.cross(f.template tail<3>());
   return r;
 }
+/// Force cross product v1 x* v2 of a motion v1 and a force v2 (double).
 inline SpatialVector crossf(const SpatialVector& v1, const SpatialVector& v2) {
   return crossfTpl<double>(v1, v2);
 }

@@ -1,4 +1,7 @@
-// Sinew: umbrella header, as RBDL 3.3's rbdl.h.
+/// @file
+/// Umbrella header of the core library, as RBDL 3.3's rbdl.h: math, errors,
+/// logging, bodies, joints, the model, kinematics, dynamics, constraints and
+/// the utilities.
 #ifndef RBDL_H
 #define RBDL_H
 
@@ -14,10 +17,11 @@
 #include "rbdl/Constraints.h"
 #include "rbdl/rbdl_utils.h"
 
-/// Returns RBDL_API_VERSION of the compiled library.
+/// RBDL_API_VERSION of the compiled library, (major << 16) + (minor << 8) + patch.
 RBDL_DLLAPI int rbdl_get_api_version();
-/// Checks that the headers used (version `version`) match the library:
-/// throws RBDLError on a major-version mismatch, warns on a minor one.
+/// Checks that the headers used (version `version`, pass RBDL_API_VERSION)
+/// match the library: throws Errors::RBDLError on a major-version mismatch and
+/// warns on standard error on a minor one.
 RBDL_DLLAPI void rbdl_check_api_version(int version);
 /// Prints the API version and build information to stdout.
 RBDL_DLLAPI void rbdl_print_version();

@@ -1,4 +1,6 @@
-// Sinew: RBDL's math umbrella header.
+/// @file
+/// RBDL's math umbrella header: the vector and matrix types, spatial algebra
+/// and quaternions of namespace RigidBodyDynamics::Math.
 #ifndef RBDL_MATH_H
 #define RBDL_MATH_H
 

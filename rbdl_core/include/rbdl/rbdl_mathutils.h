@@ -1,5 +1,6 @@
-// Sinew: math utilities (RBDL 3.3 rbdl_mathutils.h). Rotation matrices
-// here are coordinate transforms E (parent to child), as everywhere in RBDL.
+/// @file
+/// Math utilities (RBDL 3.3 rbdl_mathutils.h). Rotation matrices here are
+/// coordinate transforms E (parent to child), as everywhere in RBDL.
 #ifndef RBDL_MATHUTILS_H
 #define RBDL_MATHUTILS_H
 
@@ -23,9 +24,9 @@ enum RBDL_DLLAPI LinearSolver {
   LinearSolverLast,
 };
 
-extern RBDL_DLLAPI Vector3d Vector3dZero;
-extern RBDL_DLLAPI Matrix3d Matrix3dIdentity;
-extern RBDL_DLLAPI Matrix3d Matrix3dZero;
+extern RBDL_DLLAPI Vector3d Vector3dZero;      ///< (0, 0, 0).
+extern RBDL_DLLAPI Matrix3d Matrix3dIdentity;  ///< The 3x3 identity.
+extern RBDL_DLLAPI Matrix3d Matrix3dZero;      ///< The 3x3 zero matrix.
 
 /// Copies n doubles from ptr.
 inline VectorNd VectorFromPtr(unsigned int n, double* ptr) {
@@ -53,9 +54,12 @@ RBDL_DLLAPI bool LinSolveGaussElimPivot(MatrixNd A, VectorNd b, VectorNd& x);
 RBDL_DLLAPI void SpatialMatrixSetSubmatrix(SpatialMatrix& dest, unsigned int row, unsigned int col,
                                            const Matrix3d& matrix);
 
-/// True if all entries differ by less than epsilon (prints the two otherwise).
+/// True if all entries differ by less than epsilon (prints both to standard
+/// error otherwise).
 RBDL_DLLAPI bool SpatialMatrixCompareEpsilon(const SpatialMatrix& matrix_a,
                                              const SpatialMatrix& matrix_b, double epsilon);
+/// True if all entries differ by less than epsilon (prints both to standard
+/// error otherwise).
 RBDL_DLLAPI bool SpatialVectorCompareEpsilon(const SpatialVector& vector_a,
                                              const SpatialVector& vector_b, double epsilon);
 
@@ -63,34 +67,42 @@ RBDL_DLLAPI bool SpatialVectorCompareEpsilon(const SpatialVector& vector_a,
 /// I + m [c]x [c]x^T (Steiner).
 RBDL_DLLAPI Matrix3d parallel_axis(const Matrix3d& inertia, double mass, const Vector3d& com);
 
-/// 6x6 matrix forms of Xtrans, Xrotx, Xroty, Xrotz.
+/// Xtrans(displacement) as a 6x6 motion-transform matrix (displacement in m).
 RBDL_DLLAPI SpatialMatrix Xtrans_mat(const Vector3d& displacement);
+/// Xrotx(xrot) as a 6x6 matrix (xrot in rad).
 RBDL_DLLAPI SpatialMatrix Xrotx_mat(const double& xrot);
+/// Xroty(yrot) as a 6x6 matrix (yrot in rad).
 RBDL_DLLAPI SpatialMatrix Xroty_mat(const double& yrot);
+/// Xrotz(zrot) as a 6x6 matrix (zrot in rad).
 RBDL_DLLAPI SpatialMatrix Xrotz_mat(const double& zrot);
 /// Xrotz(z) Xroty(y) Xrotx(x) Xtrans(d) as a 6x6 matrix, zyx_euler = (z, y, x).
 RBDL_DLLAPI SpatialMatrix XtransRotZYXEuler(const Vector3d& displacement,
                                             const Vector3d& zyx_euler);
 
+/// Coordinate rotation E into a frame turned by xrot (rad) about x.
 inline Matrix3d rotx(const double& xrot) {
   return RotationAboutAxisTpl<double>(0, xrot);
 }
+/// Coordinate rotation E into a frame turned by yrot (rad) about y.
 inline Matrix3d roty(const double& yrot) {
   return RotationAboutAxisTpl<double>(1, yrot);
 }
+/// Coordinate rotation E into a frame turned by zrot (rad) about z.
 inline Matrix3d rotz(const double& zrot) {
   return RotationAboutAxisTpl<double>(2, zrot);
 }
 
-/// Time derivatives of rotx, roty, rotz for angle rates xdot, ydot, zdot (rad/s).
+/// Time derivative of rotx(x) for the angle rate xdot (rad/s).
 inline Matrix3d rotxdot(const double& x, const double& xdot) {
   const double s = std::sin(x), c = std::cos(x);
   return Matrix3d(0., 0., 0., 0., -s * xdot, c * xdot, 0., -c * xdot, -s * xdot);
 }
+/// Time derivative of roty(y) for the angle rate ydot (rad/s).
 inline Matrix3d rotydot(const double& y, const double& ydot) {
   const double s = std::sin(y), c = std::cos(y);
   return Matrix3d(-s * ydot, 0., -c * ydot, 0., 0., 0., c * ydot, 0., -s * ydot);
 }
+/// Time derivative of rotz(z) for the angle rate zdot (rad/s).
 inline Matrix3d rotzdot(const double& z, const double& zdot) {
   const double s = std::sin(z), c = std::cos(z);
   return Matrix3d(-s * zdot, c * zdot, 0., -c * zdot, -s * zdot, 0., 0., 0., 0.);
@@ -134,11 +146,13 @@ inline Vector3d angular_acceleration_from_angle_rates(const Vector3d& zyx_angles
 /// In-place L^T L factorisation of the joint-space inertia matrix H
 /// (Featherstone Table 6.3), using the model's expanded parent array.
 RBDL_DLLAPI void SparseFactorizeLTL(const Model& model, Math::MatrixNd& H);
-/// RBDL 3.3 declares these three without the vector they multiply and
-/// never implemented them; they throw RBDLMissingImplementationError. Use the
-/// overloads with x below.
+/// RBDL 3.3 declares this and the next two without the vector they multiply
+/// and never implemented them; they throw RBDLMissingImplementationError. Use
+/// the overloads with x below.
 RBDL_DLLAPI void SparseMultiplyHx(Model& model, Math::MatrixNd& L);
+/// Throws RBDLMissingImplementationError (see the overload with x).
 RBDL_DLLAPI void SparseMultiplyLx(Model& model, Math::MatrixNd& L);
+/// Throws RBDLMissingImplementationError (see the overload with x).
 RBDL_DLLAPI void SparseMultiplyLTx(Model& model, Math::MatrixNd& L);
 /// x <- H x = L^T L x, with L from SparseFactorizeLTL.
 RBDL_DLLAPI void SparseMultiplyHx(const Model& model, const Math::MatrixNd& L, Math::VectorNd& x);

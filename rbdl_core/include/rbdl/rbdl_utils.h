@@ -1,4 +1,5 @@
-// Sinew: model overviews and whole-body quantities (RBDL 3.3 rbdl_utils.h).
+/// @file
+/// Model overviews and whole-body quantities (RBDL 3.3 rbdl_utils.h).
 #ifndef RBDL_UTILS_H
 #define RBDL_UTILS_H
 

@@ -1,6 +1,7 @@
-// Sinew: joint calculations (Featherstone Table 4.1) for a scalar T, and the
-// sizing of DataTpl<T>. Included by the library's explicit instantiation
-// unit and by users who instantiate the algorithms for other scalars.
+/// @file
+/// Joint calculations (Featherstone Table 4.1) for a scalar T, and the
+/// sizing of DataTpl<T>. Included by the library's explicit instantiation
+/// unit and by users who instantiate the algorithms for other scalars.
 #ifndef RBDL_TPL_JOINT_H
 #define RBDL_TPL_JOINT_H
 
@@ -92,13 +93,30 @@ void jcalcImpl(const Model& model, DataTpl<T>& data, unsigned int i, const Math:
     case JointTypeRevoluteY:
     case JointTypeRevoluteZ: {
       const int axis = joint.mJointType - JointTypeRevoluteX;
-      XJ.E = Math::RotationAboutAxisTpl<T>(axis, q[qi]);
+      using std::cos;
+      using std::sin;
+      const T s = sin(q[qi]), c = cos(q[qi]);
+      // E = R_axis(q) (Featherstone eq. 2.19): identity on `axis`, a plane
+      // rotation on the other two, so X_J X_T needs only 12 products of E.
+      const int b = (axis + 1) % 3, d = (axis + 2) % 3;
+      XJ.E.setZero();
+      XJ.E(axis, axis) = T(1);
+      XJ.E(b, b) = c;
+      XJ.E(d, d) = c;
+      XJ.E(b, d) = s;
+      XJ.E(d, b) = -s;
       XJ.r.setZero();
       if (qdot) {
         data.v_J[i].setZero();
         data.v_J[i][axis] = (*qdot)[qi];
       }
-      break;
+      const auto& XT = castScalar<T>(model.X_T[i]);
+      Math::SpatialTransformTpl<T>& X = data.X_lambda[i];
+      X.E.row(axis) = XT.E.row(axis);
+      X.E.row(b) = c * XT.E.row(b) + s * XT.E.row(d);
+      X.E.row(d) = c * XT.E.row(d) - s * XT.E.row(b);
+      X.r = XT.r;
+      return;
     }
     case JointTypeRevolute:
     case JointTypePrismatic:

@@ -1,4 +1,6 @@
-// Sinew: kinematics for a scalar T (Featherstone chapters 2 and 4).
+/// @file
+/// Definitions of the kinematics Data forms for any scalar T (Featherstone
+/// chapters 2 and 4); include it to call them with, e.g., an AutoDiff scalar.
 #ifndef RBDL_TPL_KINEMATICS_H
 #define RBDL_TPL_KINEMATICS_H
 

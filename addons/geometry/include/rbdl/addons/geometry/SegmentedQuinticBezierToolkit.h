@@ -1,6 +1,7 @@
-// Sinew: quintic Bezier sections (RBDL 3.3 geometry add-on). A section has
-// six control points P0..P5 in (x, y); curves are chains of sections joined
-// with equal slope and zero curvature, so they are C2 (lift-model spec §5.3).
+/// @file
+/// Quintic Bezier sections (RBDL 3.3 geometry add-on). A section has six
+/// control points P0..P5 in (x, y); curves are chains of sections joined with
+/// equal slope and zero curvature, so they are C2 (lift-model spec §5.3).
 #ifndef RBDL_SEGMENTEDQUINTICBEZIERTOOLKIT_H
 #define RBDL_SEGMENTEDQUINTICBEZIERTOOLKIT_H
 
@@ -13,6 +14,8 @@ namespace RigidBodyDynamics {
 namespace Addons {
 namespace Geometry {
 
+/// Static functions on quintic Bezier sections (values, derivatives, corner
+/// control points); used by SmoothSegmentedFunction.
 class RBDL_ADDON_DLLAPI SegmentedQuinticBezierToolkit {
  public:
   /// Maps a user curviness in [0, 1] to the control-point fraction 0.1 + 0.8 c.
@@ -23,8 +26,10 @@ class RBDL_ADDON_DLLAPI SegmentedQuinticBezierToolkit {
   static double calcU(double ax, const RigidBodyDynamics::Math::VectorNd& bezierPtsX, double tol,
                       int maxIter);
 
-  /// The section of a 6 x n control-point matrix whose x range contains x.
+  /// The section of a 6 x n control-point matrix whose x range contains x;
+  /// RBDLInvalidParameterError when x is in no section.
   static int calcIndex(double x, const RigidBodyDynamics::Math::MatrixNd& bezierPtsX);
+  /// The section (six x control points each) whose x range contains x.
   static int calcIndex(double x, const std::vector<RigidBodyDynamics::Math::VectorNd>& bezierPtsX);
 
   /// B(u) of one coordinate (six control points).

@@ -1,5 +1,6 @@
-// Sinew: a C2 curve made of quintic Bezier sections (RBDL 3.3 geometry
-// add-on), extrapolated linearly outside its domain [x0, x1].
+/// @file
+/// A C2 curve made of quintic Bezier sections (RBDL 3.3 geometry add-on),
+/// extrapolated linearly outside its domain [x0, x1].
 #ifndef RBDL_SMOOTHSEGMENTEDFUNCTION_H
 #define RBDL_SMOOTHSEGMENTEDFUNCTION_H
 
@@ -15,17 +16,28 @@ namespace RigidBodyDynamics {
 namespace Addons {
 namespace Geometry {
 
+/// A C2 curve y(x) of quintic Bezier sections on [x0, x1], extended by the
+/// lines through the end points with the end slopes (derivatives of order 2
+/// and higher are 0 there). Evaluation allocates nothing.
 class RBDL_ADDON_DLLAPI SmoothSegmentedFunction : public Function_<double> {
  public:
   /// An empty curve (every parameter NaN, name "NOT_YET_SET").
   SmoothSegmentedFunction();
-  /// @param mX, mY 6 x n control points of the n sections; @param x0, x1
-  /// domain; y0, y1 and dydx0, dydx1: values and slopes at the domain ends
-  /// used for the linear extrapolation.
+  /// A curve from the control points of its sections.
+  /// @param mX 6 x n x control points of the n sections (one column per section)
+  /// @param mY 6 x n y control points
+  /// @param x0 start of the domain
+  /// @param x1 end of the domain
+  /// @param y0 value at x0, used for the linear extrapolation
+  /// @param y1 value at x1
+  /// @param dydx0 slope at x0
+  /// @param dydx1 slope at x1
+  /// @param name name for messages and files
   SmoothSegmentedFunction(const RigidBodyDynamics::Math::MatrixNd& mX,
                           const RigidBodyDynamics::Math::MatrixNd& mY, double x0, double x1,
                           double y0, double y1, double dydx0, double dydx1,
                           const std::string& name);
+  /// Replaces the curve (the arguments of the constructor).
   void updSmoothSegmentedFunction(const RigidBodyDynamics::Math::MatrixNd& mX,
                                   const RigidBodyDynamics::Math::MatrixNd& mY, double x0, double x1,
                                   double y0, double y1, double dydx0, double dydx1,
@@ -35,13 +47,16 @@ class RBDL_ADDON_DLLAPI SmoothSegmentedFunction : public Function_<double> {
   /// Scales x and y (|xScale| > sqrt(eps)).
   void scale(double xScale, double yScale);
 
+  /// y(x) (linear outside [x0, x1]); RBDLInvalidParameterError for a non-finite x.
   double calcValue(double x) const;
   /// An x with f(x) = y, choosing the section closest to xGuess; NaN if none.
   double calcInverseValue(double y, double xGuess) const;
   /// d^order f / dx^order, order 0 to 6.
   double calcDerivative(double x, int order) const;
 
+  /// The curve's name.
   std::string getName() const;
+  /// Renames the curve.
   void setName(const std::string& name);
   /// (first control point x, last control point x).
   RigidBodyDynamics::Math::VectorNd getCurveDomain() const;
@@ -54,13 +69,16 @@ class RBDL_ADDON_DLLAPI SmoothSegmentedFunction : public Function_<double> {
                                                      double domainMax) const;
   /// n x 6 matrices of the control points (one row per section).
   void getXControlPoints(RigidBodyDynamics::Math::MatrixNd& mat) const;
+  /// n x 6 matrix of the y control points (one row per section).
   void getYControlPoints(RigidBodyDynamics::Math::MatrixNd& mat) const;
 
   // Function_ interface: one argument, derivatives up to order 6.
   double calcValue(const RigidBodyDynamics::Math::VectorNd& x) const override;
   double calcDerivative(const std::vector<int>& derivComponents,
                         const RigidBodyDynamics::Math::VectorNd& x) const override;
+  /// 1: the curve has one argument.
   int getArgumentSize() const override { return 1; }
+  /// 6: derivatives up to order 6.
   int getMaxDerivativeOrder() const override { return 6; }
 
  private:

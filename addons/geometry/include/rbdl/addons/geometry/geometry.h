@@ -1,4 +1,5 @@
-// Sinew: umbrella header of the geometry add-on.
+/// @file
+/// Umbrella header of the geometry add-on.
 #ifndef RBDL_GEOMETRY_H
 #define RBDL_GEOMETRY_H
 

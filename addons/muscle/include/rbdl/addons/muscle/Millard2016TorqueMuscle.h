@@ -1,11 +1,14 @@
-// Sinew: the Millard 2016 rigid-tendon muscle torque generator (RBDL 3.3
-// Millard2016TorqueMuscle.h). Torque law (lift-model.md §5.1):
-//   tau_fiber = tau_iso (a t_A(theta_A) t_V(w) + t_P(theta - Delta_P) (1 - beta w)),
-//   tau_joint = s_tau tau_fiber,
-// with fiber angle theta = s_theta (q - q_offset), fiber angular velocity
-// omega = s_tau qdot (positive when concentric), w = omega / omega_max and
-// theta_A = (theta - theta*_A) / s_A + theta*_A. Each curve can be blended
-// towards a constant by its blending variable in [0, 1].
+/// @file
+/// The Millard 2016 rigid-tendon muscle torque generator (RBDL 3.3
+/// Millard2016TorqueMuscle.h). Torque law (lift-model.md §5.1):
+///   tau_fiber = tau_iso (a t_A(theta_A) t_V(w) + t_P(theta - Delta_P) (1 - beta w)),
+///   tau_joint = s_tau tau_fiber,
+/// with fiber angle theta = s_theta (q - q_offset), fiber angular velocity
+/// omega = s_tau qdot (positive when concentric), w = omega / omega_max and
+/// theta_A = (theta - theta*_A) / s_A + theta*_A. Each curve can be blended
+/// towards a constant by its blending variable in [0, 1] (t_A towards 1,
+/// t_P towards 0, t_V towards t_V(-1)). Angles in rad, angular velocities in
+/// rad/s, torques in N m.
 #ifndef RBDL_MILLARD2016TORQUEMUSCLE_H
 #define RBDL_MILLARD2016TORQUEMUSCLE_H
 
@@ -18,25 +21,31 @@ namespace RigidBodyDynamics {
 namespace Addons {
 namespace Muscle {
 
+/// The datasets of muscle parameters (RBDL's enum wrapper).
 const static struct DataSet {
+  /// Anderson 2007 (hip, knee, ankle; scaled by subject) or the whole-body Gymnast set.
   enum item { Anderson2007 = 0, Gymnast, Last };
-  const static char* names[];
-  DataSet() {}
+  const static char* names[];  ///< Name of each item.
+  DataSet() {}                 ///< The wrapper object.
 } DataSet;
 
+/// Sex of the subject (RBDL's enum wrapper).
 const static struct GenderSet {
-  enum item { Male = 0, Female, Last };
-  const static char* names[];
-  GenderSet() {}
+  enum item { Male = 0, Female, Last };  ///< The values.
+  const static char* names[];            ///< Name of each item.
+  GenderSet() {}                         ///< The wrapper object.
 } GenderSet;
 
+/// Age group of the subject (RBDL's enum wrapper).
 const static struct AgeGroupSet {
-  enum item { Young18To25 = 0, Middle55To65, SeniorOver65, Last };
-  const static char* names[];
-  AgeGroupSet() {}
+  enum item { Young18To25 = 0, Middle55To65, SeniorOver65, Last };  ///< The values.
+  const static char* names[];                                       ///< Name of each item.
+  AgeGroupSet() {}                                                  ///< The wrapper object.
 } AgeGroupSet;
 
+/// Joint and direction of every torque generator of the datasets (RBDL's enum wrapper).
 const static struct JointTorqueSet {
+  /// The values (UnitExtensor and UnitFlexor: tau_iso = 1 N m, omega_max = 1 rad/s).
   enum item {
     HipExtension = 0,
     HipFlexion,
@@ -64,18 +73,22 @@ const static struct JointTorqueSet {
     UnitFlexor,
     Last
   };
-  const static char* names[];
-  JointTorqueSet() {}
+  const static char* names[];  ///< Name of each item.
+  JointTorqueSet() {}          ///< The wrapper object.
 } JointTorqueSet;
 
+/// What the Anderson 2007 dataset covers (36 rows: 6 joint torques x sex x age).
 const static struct Anderson2007 {
+  /// Sexes of the dataset.
   enum Gender { Male = GenderSet::Male, Female = GenderSet::Female, LastGender };
+  /// Age groups of the dataset.
   enum AgeGroup {
     Young18To25 = AgeGroupSet::Young18To25,
     Middle55To65 = AgeGroupSet::Middle55To65,
     SeniorOver65 = AgeGroupSet::SeniorOver65,
     LastAgeGroup
   };
+  /// Joint torques of the dataset.
   enum JointTorque {
     HipExtension = JointTorqueSet::HipExtension,
     HipFlexion = JointTorqueSet::HipFlexion,
@@ -85,15 +98,20 @@ const static struct Anderson2007 {
     AnkleFlexion = JointTorqueSet::AnkleFlexion,
     LastJointTorque
   };
-  const static char* GenderNames[];
-  const static char* AgeGroupNames[];
-  const static char* JointTorqueNames[];
-  Anderson2007() {}
+  const static char* GenderNames[];       ///< Name of each Gender.
+  const static char* AgeGroupNames[];     ///< Name of each AgeGroup.
+  const static char* JointTorqueNames[];  ///< Name of each JointTorque.
+  Anderson2007() {}                       ///< The wrapper object.
 } Anderson2007;
 
+/// What the Gymnast dataset covers (24 rows, male 18 to 25, not scaled by subject).
 const static struct Gymnast {
-  enum Gender { Male = GenderSet::Male, LastGender };
-  enum AgeGroup { Young18To25 = AgeGroupSet::Young18To25, LastAgeGroup };
+  enum Gender { Male = GenderSet::Male, LastGender };                      ///< Sexes.
+  enum AgeGroup { Young18To25 = AgeGroupSet::Young18To25, LastAgeGroup };  ///< Age groups.
+  /// Columns of a row: tau_max (N m), omega_max (rad/s), angle at t_A = 1
+  /// (rad), active width sigma (rad), t_V at the maximum eccentric velocity,
+  /// t_V at half the maximum concentric velocity, passive angles at t_P = 0
+  /// and t_P = 1 (rad).
   enum TableIndex {
     TauMax = 0,
     OmegaMax,
@@ -132,18 +150,18 @@ const static struct Gymnast {
     UnitFlexor = JointTorqueSet::UnitFlexor,
     LastJointTorque
   };
-  const static char* GenderNames[];
-  const static char* AgeGroupNames[];
-  const static char* JointTorqueNames[];
-  Gymnast() {}
+  const static char* GenderNames[];       ///< Name of each Gender.
+  const static char* AgeGroupNames[];     ///< Name of each AgeGroup.
+  const static char* JointTorqueNames[];  ///< Name of each JointTorque.
+  Gymnast() {}                            ///< The wrapper object.
 } Gymnast;
 
 /// Subject data for the datasets that scale with body size (Anderson2007).
 struct SubjectInformation {
-  GenderSet::item gender;
-  AgeGroupSet::item ageGroup;
-  double heightInMeters;
-  double massInKg;
+  GenderSet::item gender;      ///< Sex (selects the dataset row).
+  AgeGroupSet::item ageGroup;  ///< Age group (selects the dataset row).
+  double heightInMeters;       ///< Height (m, > 0).
+  double massInKg;             ///< Mass (kg, > 0).
 };
 
 /// The torque, its parts and the curve values of one evaluation.
@@ -157,76 +175,92 @@ struct TorqueMuscleSummary {
   double fiberNormalizedDampingTorque;          ///< t_B = -beta t_P w
   double fiberTorque;                           ///< N m
   double jointTorque;                           ///< N m
-  TorqueMuscleSummary();
+  TorqueMuscleSummary();                        ///< Every field NaN.
 };
 
 /// Everything about one evaluation, with the analytic first derivatives.
 struct TorqueMuscleInfo {
-  double jointAngle;
-  double jointAngularVelocity;
-  double fiberAngle;
-  double fiberAngularVelocity;
-  double fiberPassiveTorqueAngleMultiplier;
-  double DfiberPassiveTorqueAngleMultiplier_DblendingVariable;
-  double DfiberPassiveTorqueAngleMultiplier_DangleOffset;
-  double fiberActiveTorqueAngleMultiplier;
-  double DfiberActiveTorqueAngleMultiplier_DblendingVariable;
-  double fiberTorqueAngularVelocityMultiplier;
-  double DfiberTorqueAngularVelocityMultiplier_DblendingVariable;
-  double activation;
-  double fiberActiveTorque;
-  double fiberPassiveTorque;
-  double fiberPassiveElasticTorque;
-  double fiberDampingTorque;
-  double fiberNormDampingTorque;
-  double fiberTorque;
-  double jointTorque;
-  double fiberStiffness;
-  double jointStiffness;
-  double fiberActivePower;
-  double fiberPassivePower;
-  double fiberPower;
-  double jointPower;
-  double DjointTorque_Dactivation;
-  double DjointTorque_DjointAngle;
-  double DjointTorque_DjointAngularVelocity;
-  double DjointTorque_DactiveTorqueAngleBlendingVariable;
-  double DjointTorque_DpassiveTorqueAngleBlendingVariable;
-  double DjointTorque_DtorqueAngularVelocityBlendingVariable;
-  double DjointTorque_DmaximumIsometricTorque;
-  double DjointTorque_DpassiveTorqueAngleCurveAngleOffset;
-  double DjointTorque_DactiveTorqueAngleAngleScaling;
-  double DjointTorque_DmaximumAngularVelocity;
+  double jointAngle;            ///< q (rad)
+  double jointAngularVelocity;  ///< qdot (rad/s)
+  double fiberAngle;            ///< theta = s_theta (q - q_offset) (rad)
+  double fiberAngularVelocity;  ///< omega = s_tau qdot (rad/s), positive when concentric
+  double fiberPassiveTorqueAngleMultiplier;                        ///< t_P
+  double DfiberPassiveTorqueAngleMultiplier_DblendingVariable;     ///< dt_P / dlambda_P
+  double DfiberPassiveTorqueAngleMultiplier_DangleOffset;          ///< dt_P / dDelta_P (1/rad)
+  double fiberActiveTorqueAngleMultiplier;                         ///< t_A
+  double DfiberActiveTorqueAngleMultiplier_DblendingVariable;      ///< dt_A / dlambda_A
+  double fiberTorqueAngularVelocityMultiplier;                     ///< t_V
+  double DfiberTorqueAngularVelocityMultiplier_DblendingVariable;  ///< dt_V / dlambda_V
+  double activation;                                               ///< a
+  double fiberActiveTorque;                                        ///< tau_iso a t_A t_V (N m)
+  double fiberPassiveTorque;                                       ///< tau_iso (t_P + t_B) (N m)
+  double fiberPassiveElasticTorque;                                ///< tau_iso t_P (N m)
+  double fiberDampingTorque;                                       ///< tau_iso t_B (N m)
+  double fiberNormDampingTorque;                                   ///< t_B = -beta t_P w
+  double fiberTorque;                                              ///< active + passive (N m)
+  double jointTorque;                                              ///< s_tau fiberTorque (N m)
+  double fiberStiffness;                      ///< dfiberTorque / dtheta (N m/rad)
+  double jointStiffness;                      ///< djointTorque / dq at constant qdot (N m/rad)
+  double fiberActivePower;                    ///< fiberActiveTorque omega (W)
+  double fiberPassivePower;                   ///< fiberPassiveTorque omega (W)
+  double fiberPower;                          ///< fiberTorque omega (W)
+  double jointPower;                          ///< jointTorque qdot (W)
+  double DjointTorque_Dactivation;            ///< N m
+  double DjointTorque_DjointAngle;            ///< N m/rad
+  double DjointTorque_DjointAngularVelocity;  ///< N m s/rad
+  double DjointTorque_DactiveTorqueAngleBlendingVariable;      ///< N m
+  double DjointTorque_DpassiveTorqueAngleBlendingVariable;     ///< N m
+  double DjointTorque_DtorqueAngularVelocityBlendingVariable;  ///< N m
+  double DjointTorque_DmaximumIsometricTorque;                 ///< dimensionless
+  double DjointTorque_DpassiveTorqueAngleCurveAngleOffset;     ///< N m/rad
+  double DjointTorque_DactiveTorqueAngleAngleScaling;          ///< N m
+  double DjointTorque_DmaximumAngularVelocity;                 ///< N m s/rad
+  /// RBDL's second derivatives for Ipopt; Sinew's NLopt fitting does not need
+  /// them and leaves this empty.
   RigidBodyDynamics::Math::VectorNd fittingInfo;
-  TorqueMuscleInfo();
+  TorqueMuscleInfo();  ///< Every scalar field NaN.
 };
 
 /// Parameters found by fitting a muscle to data (see setFittedParameters).
 struct TorqueMuscleParameterFittingData {
+  /// Sample with the largest activation (among the samples of the muscle's sign).
   unsigned int indexAtMaximumActivation;
+  /// Sample with the smallest activation (among the samples of the muscle's sign).
   unsigned int indexAtMinimumActivation;
-  unsigned int indexAtMaxPassiveTorqueAngleMultiplier;
-  bool isTorqueMuscleActive;
-  double activeTorqueAngleBlendingVariable;
-  double passiveTorqueAngleBlendingVariable;
-  double torqueVelocityBlendingVariable;
-  double passiveTorqueAngleCurveOffset;
-  double maximumActiveIsometricTorque;
-  double maximumAngularVelocity;
-  double activeTorqueAngleAngleScaling;
-  double activeTorqueAngleAtOneNormTorque;
+  unsigned int indexAtMaxPassiveTorqueAngleMultiplier;  ///< Sample with the largest t_P.
+  bool isTorqueMuscleActive;                  ///< False if no sample has the muscle's torque sign.
+  double activeTorqueAngleBlendingVariable;   ///< lambda_A (unchanged by the fit)
+  double passiveTorqueAngleBlendingVariable;  ///< fitted lambda_P
+  double torqueVelocityBlendingVariable;      ///< lambda_V (unchanged by the fit)
+  double passiveTorqueAngleCurveOffset;       ///< fitted Delta_P (rad)
+  double maximumActiveIsometricTorque;        ///< fitted tau_iso (N m)
+  double maximumAngularVelocity;              ///< fitted omega_max (rad/s)
+  double activeTorqueAngleAngleScaling;       ///< fitted s_A
+  double activeTorqueAngleAtOneNormTorque;    ///< joint angle of the active peak (rad)
+  /// TorqueMuscleSummary at indexAtMinimumActivation, in the order of its
+  /// fields (fiberAngle, ..., jointTorque).
   double summaryDataAtMinimumActivation[9];
-  bool fittingConverged;
-  TorqueMuscleParameterFittingData();
+  bool fittingConverged;               ///< True if the solver succeeded and every constraint holds.
+  TorqueMuscleParameterFittingData();  ///< Unconverged, values NaN.
 };
 
+/// A rigid-tendon muscle torque generator for one joint and direction.
 class RBDL_ADDON_DLLAPI Millard2016TorqueMuscle {
  public:
+  /// A muscle without dataset (RBDL's default constructor); evaluating it
+  /// throws RBDLInvalidParameterError.
   Millard2016TorqueMuscle();
-  /// A muscle from a dataset row. @param jointTorque a JointTorqueSet value;
-  /// the offset (rad) and the two signs (+-1) map the joint angle and torque
-  /// of the model onto the dataset's conventions. Throws RBDLError for a
-  /// missing dataset row, a sign other than +-1 or non-positive mass/height.
+  /// A muscle from a dataset row. The offset and the two signs map the joint
+  /// angle and torque of the model onto the dataset's conventions. Throws
+  /// RBDLError for a missing dataset row, a sign other than +-1 or
+  /// non-positive mass/height.
+  /// @param dataSet DataSet::Anderson2007 or DataSet::Gymnast
+  /// @param subjectInfo sex, age group, height (m) and mass (kg)
+  /// @param jointTorque a JointTorqueSet value
+  /// @param jointAngleOffsetRelativeToDoxygenFigures q_offset (rad)
+  /// @param signOfJointAngleRelativeToDoxygenFigures s_theta (+1 or -1)
+  /// @param signOfJointTorqueToDoxygenFigures s_tau (+1 or -1)
+  /// @param name name for messages and files
   Millard2016TorqueMuscle(DataSet::item dataSet, const SubjectInformation& subjectInfo,
                           int jointTorque, double jointAngleOffsetRelativeToDoxygenFigures,
                           double signOfJointAngleRelativeToDoxygenFigures,
@@ -241,60 +275,82 @@ class RBDL_ADDON_DLLAPI Millard2016TorqueMuscle {
   double calcMaximumActiveIsometricTorqueScalingFactor(double jointAngle,
                                                        double jointAngularVelocity,
                                                        double activation, double jointTorque) const;
+  /// Torque, its parts, curve values and analytic first derivatives at joint
+  /// angle (rad), angular velocity (rad/s) and activation.
   void calcTorqueMuscleInfo(double jointAngle, double jointAngularVelocity, double activation,
                             TorqueMuscleInfo& updTorqueMuscleInfoStruct) const;
 
-  double getJointTorqueSign() const;
-  double getJointAngleSign() const;
-  double getJointAngleOffset() const;
-  double getMaximumActiveIsometricTorque() const;
+  double getJointTorqueSign() const;               ///< s_tau
+  double getJointAngleSign() const;                ///< s_theta
+  double getJointAngleOffset() const;              ///< q_offset (rad)
+  double getMaximumActiveIsometricTorque() const;  ///< tau_iso (N m)
+  /// Joint angle (rad) at the peak of the active torque-angle curve.
   double getJointAngleAtMaximumActiveIsometricTorque() const;
+  /// Width (rad) of the active curve's domain divided by the angle scaling s_A.
   double getActiveTorqueAngleCurveWidth() const;
+  /// Joint angle (rad) where t_P = 1 (NaN if the passive curve never reaches 1).
   double getJointAngleAtOneNormalizedPassiveIsometricTorque() const;
+  /// Joint angle (rad) where the passive curve becomes zero (NaN if it has no zero end).
   double getJointAngleAtSmallestNormalizedPassiveIsometricTorque() const;
   /// s_tau omega_max (RBDL: negative for s_tau = -1).
   double getMaximumConcentricJointAngularVelocity() const;
-  double getPassiveTorqueScale() const;
-  double getPassiveCurveAngleOffset() const;
-  double getNormalizedDampingCoefficient() const;
+  double getPassiveTorqueScale() const;            ///< Scale of the passive curve (default 1).
+  double getPassiveCurveAngleOffset() const;       ///< Delta_P (rad)
+  double getNormalizedDampingCoefficient() const;  ///< beta (default 0.1)
+  /// Sets beta (>= 0).
   void setNormalizedDampingCoefficient(double beta);
+  /// Scales the passive curve (>= 0).
   void setPassiveTorqueScale(double passiveTorqueScale);
+  /// Sets Delta_P (rad).
   void setPassiveCurveAngleOffset(double passiveCurveAngleOffsetVal);
+  /// t_V at half the maximum concentric velocity.
   double getTorqueVelocityMultiplierAtHalfOmegaMax() const;
+  /// Sets t_V(0.5) (Gymnast only; RBDLError for Anderson2007, whose curve c4..c6 fix).
   void setTorqueVelocityMultiplierAtHalfOmegaMax(double tvAtHalfOmegaMax);
   /// Scales the passive curve so that the passive torque at jointAngle is passiveFiberTorque.
   void fitPassiveTorqueScale(double jointAngle, double passiveFiberTorque);
   /// Shifts the passive curve so that the passive torque at jointAngle is passiveFiberTorque.
   void fitPassiveCurveAngleOffset(double jointAngle, double passiveFiberTorque);
+  /// Sets tau_iso (N m, > 0), replacing the dataset's value.
   void setMaximumActiveIsometricTorque(double maxIsometricTorque);
+  /// Sets omega_max (rad/s; its magnitude is used), replacing the dataset's value.
   void setMaximumConcentricJointAngularVelocity(double maxAngularVelocity);
+  /// The unblended active torque-angle curve t_A(theta_A).
   const RigidBodyDynamics::Addons::Geometry::SmoothSegmentedFunction& getActiveTorqueAngleCurve()
       const;
+  /// The unblended passive torque-angle curve (scaled by the passive torque scale).
   const RigidBodyDynamics::Addons::Geometry::SmoothSegmentedFunction& getPassiveTorqueAngleCurve()
       const;
+  /// The unblended torque-velocity curve t_V(w).
   const RigidBodyDynamics::Addons::Geometry::SmoothSegmentedFunction&
   getTorqueAngularVelocityCurve() const;
-  double getActiveTorqueAngleCurveBlendingVariable() const;
-  double getPassiveTorqueAngleCurveBlendingVariable() const;
-  double getTorqueAngularVelocityCurveBlendingVariable() const;
+  double getActiveTorqueAngleCurveBlendingVariable() const;      ///< lambda_A
+  double getPassiveTorqueAngleCurveBlendingVariable() const;     ///< lambda_P
+  double getTorqueAngularVelocityCurveBlendingVariable() const;  ///< lambda_V
+  /// Sets lambda_A in [0, 1].
   void setActiveTorqueAngleCurveBlendingVariable(double blendingVariable);
+  /// Sets lambda_P in [0, 1].
   void setPassiveTorqueAngleCurveBlendingVariable(double blendingVariable);
+  /// Sets lambda_V in [0, 1].
   void setTorqueAngularVelocityCurveBlendingVariable(double blendingVariable);
-  double getActiveTorqueAngleCurveAngleScaling() const;
+  double getActiveTorqueAngleCurveAngleScaling() const;  ///< s_A (default 1)
+  /// Sets s_A (> 0): widens the active curve about its peak.
   void setActiveTorqueAngleCurveAngleScaling(double angleScaling);
+  /// Applies the result of TorqueMuscleFittingToolkit::fitTorqueMuscleParameters
+  /// (RBDLInvalidParameterError if that fit did not converge).
   void setFittedParameters(const TorqueMuscleParameterFittingData& fittedParameters);
   /// Writes a torque-angle sweep and a torque-velocity sweep as CSV files.
   void printJointTorqueProfileToFile(const std::string& path,
                                      const std::string& fileNameWithoutExtension,
                                      int numberOfSamplePoints);
-  std::string getName();
-  void setName(std::string& name);
-  DataSet::item getDataSet();
-  GenderSet::item getGender();
-  AgeGroupSet::item getAgeGroup();
-  JointTorqueSet::item getJointTorque();
-  double getSubjectMass();
-  double getSubjectHeight();
+  std::string getName();                  ///< The muscle's name.
+  void setName(std::string& name);        ///< Renames the muscle.
+  DataSet::item getDataSet();             ///< Its dataset.
+  GenderSet::item getGender();            ///< The subject's sex.
+  AgeGroupSet::item getAgeGroup();        ///< The subject's age group.
+  JointTorqueSet::item getJointTorque();  ///< Its joint torque (dataset row).
+  double getSubjectMass();                ///< kg
+  double getSubjectHeight();              ///< m
 
  private:
   void updateTorqueMuscleCurves() const;

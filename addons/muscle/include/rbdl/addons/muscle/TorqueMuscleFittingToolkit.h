@@ -1,6 +1,8 @@
-// Sinew: fitting a torque muscle to a subject's joint torques (RBDL 3.3
-// TorqueMuscleFittingToolkit, solved here with NLopt's SLSQP instead of
-// Ipopt; NLopt stays a private dependency).
+/// @file
+/// Fitting a torque muscle to a subject's joint torques (RBDL 3.3
+/// TorqueMuscleFittingToolkit, solved here with NLopt's SLSQP instead of
+/// Ipopt; NLopt stays a private dependency). Built when the library has
+/// RBDL_BUILD_ADDON_MUSCLE_FITTING.
 #ifndef RBDL_TORQUEMUSCLEFITTINGTOOLKIT_H
 #define RBDL_TORQUEMUSCLEFITTINGTOOLKIT_H
 
@@ -12,6 +14,7 @@ namespace RigidBodyDynamics {
 namespace Addons {
 namespace Muscle {
 
+/// Fits the parameters of a Millard2016TorqueMuscle to joint-torque data.
 class RBDL_ADDON_DLLAPI TorqueMuscleFittingToolkit {
  public:
   /// The smallest changes (squared distance of the active-angle scale s_A,

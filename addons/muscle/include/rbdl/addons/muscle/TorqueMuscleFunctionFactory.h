@@ -1,7 +1,9 @@
-// Sinew: the normalised curves of torque muscles (RBDL 3.3
-// TorqueMuscleFunctionFactory). Angles in rad; torque-velocity curves take
-// the normalised fiber angular velocity w = omega / omega_max (+1 fully
-// concentric, -1 fully eccentric). The mathematics follows lift-model.md §5.4.
+/// @file
+/// The normalised curves of torque muscles (RBDL 3.3
+/// TorqueMuscleFunctionFactory). Angles in rad; torque-velocity curves take
+/// the normalised fiber angular velocity w = omega / omega_max (+1 fully
+/// concentric, -1 fully eccentric). The mathematics follows lift-model.md §5.4.
+/// Invalid parameters raise RBDLInvalidParameterError naming the curve.
 #ifndef RBDL_TORQUEMUSCLEFUNCTIONFACTORY_H
 #define RBDL_TORQUEMUSCLEFUNCTIONFACTORY_H
 
@@ -14,9 +16,11 @@ namespace RigidBodyDynamics {
 namespace Addons {
 namespace Muscle {
 
+/// Static factories of the normalised torque-muscle curves; each writes its
+/// result into smoothSegmentedFunctionToUpdate, named curveName.
 class RBDL_ADDON_DLLAPI TorqueMuscleFunctionFactory {
  public:
-  typedef RigidBodyDynamics::Addons::Geometry::SmoothSegmentedFunction Curve;
+  typedef RigidBodyDynamics::Addons::Geometry::SmoothSegmentedFunction Curve;  ///< A curve.
 
   /// Anderson 2007 active torque-angle curve fitted to cos(c2 (theta - c3)).
   static void createAnderson2007ActiveTorqueAngleCurve(double c2, double c3,
@@ -38,6 +42,9 @@ class RBDL_ADDON_DLLAPI TorqueMuscleFunctionFactory {
                                         double tvAtHalfConcentricOmegaMax,
                                         const std::string& curveName,
                                         Curve& smoothSegmentedFunctionToUpdate);
+  /// As the short form (which uses slopes 0, -0.025, 0 and curviness 0.75),
+  /// with the slopes at w = 1, near w = -1 and at w = -1 and the curviness of
+  /// the eccentric side in [0, 1].
   static void createTorqueVelocityCurve(double tvAtEccentricOmegaMax,
                                         double tvAtHalfConcentricOmegaMax,
                                         double slopeAtConcentricOmegaMax,
@@ -49,6 +56,9 @@ class RBDL_ADDON_DLLAPI TorqueMuscleFunctionFactory {
   static void createPassiveTorqueAngleCurve(double angleAtZeroTorque, double angleAtOneNormTorque,
                                             const std::string& curveName,
                                             Curve& smoothSegmentedFunctionToUpdate);
+  /// As the short form (which uses k1 = 4.6 / (angleAtOneNormTorque -
+  /// angleAtZeroTorque), 0.01 k1 and curviness 0.5), with the stiffnesses
+  /// (1/rad) at low torque and at one normalised torque.
   static void createPassiveTorqueAngleCurve(double angleAtZeroTorque, double angleAtOneNormTorque,
                                             double stiffnessAtLowTorque,
                                             double stiffnessAtOneNormTorque, double curviness,
@@ -59,6 +69,8 @@ class RBDL_ADDON_DLLAPI TorqueMuscleFunctionFactory {
                                                          double angularStandardDeviation,
                                                          const std::string& curveName,
                                                          Curve& smoothSegmentedFunctionToUpdate);
+  /// As the short form (which uses 0, 0 and curviness 0.5), with the smallest
+  /// slope and value at the shoulders of the curve.
   static void createGaussianShapedActiveTorqueAngleCurve(
       double angleAtOneNormTorque, double angularStandardDeviation, double minSlopeAtShoulders,
       double minValueAtShoulders, double curviness, const std::string& curveName,
@@ -67,6 +79,8 @@ class RBDL_ADDON_DLLAPI TorqueMuscleFunctionFactory {
   static void createTendonTorqueAngleCurve(double angularStretchAtOneNormTorque,
                                            const std::string& curveName,
                                            Curve& smoothSegmentedFunctionToUpdate);
+  /// As the short form (which uses 1.5 / stretch, 1/3 and curviness 0.5),
+  /// with the stiffness at one normalised torque and the torque at the end of the toe.
   static void createTendonTorqueAngleCurve(double angularStretchAtOneNormTorque,
                                            double stiffnessAtOneNormTorque,
                                            double normTorqueAtToeEnd, double curviness,

@@ -1,4 +1,6 @@
-// Sinew: umbrella header of the muscle add-on.
+/// @file
+/// Umbrella header of the muscle add-on (and of the fitting toolkit when
+/// RBDL_BUILD_ADDON_MUSCLE_FITTING is defined).
 #ifndef RBDL_MUSCLE_H
 #define RBDL_MUSCLE_H
 

@@ -1,0 +1,168 @@
+// Runs one algorithm on a URDF model for a given number of calls, with
+// callgrind's instrumentation switched on only around that loop (after one
+// warm-up call), so that `valgrind --tool=callgrind --instr-atstart=no` counts
+// exactly the instructions of the calls. tests/benchmarks/callgrind-counts
+// runs it for every model and algorithm.
+//   sinew-callgrind-driver <model.urdf> <algorithm> <calls> [--floating-base] [--lock-prismatic]
+// algorithm: ABA, RNEA, CRBA (Data form) or ABA-rbdl, RNEA-rbdl, CRBA-rbdl
+// (RBDL form, state inside the Model). --lock-prismatic turns every prismatic
+// joint into a fixed one (the panda's fingers, as in ../shared/README.md).
+#include <rbdl/addons/urdfreader/urdfreader.h>
+#include <rbdl/rbdl.h>
+#include <valgrind/callgrind.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace RigidBodyDynamics;
+using namespace RigidBodyDynamics::Math;
+
+namespace {
+
+int usage(const char* message) {
+  std::cerr << "sinew-callgrind-driver: " << message << "\n"
+            << "usage: sinew-callgrind-driver <model.urdf> <algorithm> <calls> [--floating-base] "
+               "[--lock-prismatic]\n"
+               "  algorithm: ABA, RNEA, CRBA, ABA-rbdl, RNEA-rbdl or CRBA-rbdl\n";
+  return 2;
+}
+
+enum class Algorithm { kABA, kRNEA, kCRBA };
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 4) return usage("expected three arguments");
+  const std::string path = argv[1];
+  std::string algorithm_name = argv[2];
+  bool floating_base = false, lock_prismatic = false;
+  for (int k = 4; k < argc; ++k) {
+    const std::string option = argv[k];
+    if (option == "--floating-base")
+      floating_base = true;
+    else if (option == "--lock-prismatic")
+      lock_prismatic = true;
+    else
+      return usage(("unknown option '" + option + "'").c_str());
+  }
+  char* end = nullptr;
+  const long calls = std::strtol(argv[3], &end, 10);
+  if (end == argv[3] || *end != '\0' || calls < 1)
+    return usage(("calls must be a positive integer, got '" + std::string(argv[3]) + "'").c_str());
+
+  const std::string rbdl_suffix = "-rbdl";
+  const bool rbdl_form = algorithm_name.size() > rbdl_suffix.size() &&
+                         algorithm_name.compare(algorithm_name.size() - rbdl_suffix.size(),
+                                                rbdl_suffix.size(), rbdl_suffix) == 0;
+  if (rbdl_form) algorithm_name.resize(algorithm_name.size() - rbdl_suffix.size());
+  Algorithm algorithm;
+  if (algorithm_name == "ABA")
+    algorithm = Algorithm::kABA;
+  else if (algorithm_name == "RNEA")
+    algorithm = Algorithm::kRNEA;
+  else if (algorithm_name == "CRBA")
+    algorithm = Algorithm::kCRBA;
+  else
+    return usage(("unknown algorithm '" + std::string(argv[2]) + "'").c_str());
+
+  std::ifstream file(path);
+  if (!file) {
+    std::cerr << "sinew-callgrind-driver: cannot open '" << path << "'\n";
+    return 1;
+  }
+  std::ostringstream text;
+  text << file.rdbuf();
+  std::string xml = text.str();
+  if (lock_prismatic)
+    for (size_t pos = xml.find("type=\"prismatic\""); pos != std::string::npos;
+         pos = xml.find("type=\"prismatic\"", pos))
+      xml.replace(pos, 16, "type=\"fixed\"");
+
+  Model model;
+  try {
+    Addons::SetURDFWarningHandler(nullptr);
+    if (!Addons::URDFReadFromString(xml.c_str(), &model, floating_base)) {
+      std::cerr << "sinew-callgrind-driver: cannot read the URDF model '" << path << "'\n";
+      return 1;
+    }
+  } catch (const Errors::RBDLError& error) {
+    std::cerr << "sinew-callgrind-driver: " << path << ": " << error.what() << "\n";
+    return 1;
+  }
+
+  // 1000 seeded random states, as tests/benchmarks/bench_core.cc.
+  const unsigned int n = model.qdot_size;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1., 1.);
+  std::vector<VectorNd> q, qd, tau;
+  for (int k = 0; k < 1000; ++k) {
+    VectorNd a(model.q_size), b(n), c(n);
+    for (unsigned int i = 0; i < model.q_size; ++i)
+      a[i] = u(rng);
+    for (unsigned int i = 0; i < n; ++i)
+      b[i] = u(rng), c[i] = u(rng);
+    for (unsigned int i = 1; i < model.mJoints.size(); ++i)
+      if (model.mJoints[i].mJointType == JointTypeSpherical) {
+        const Vector4d quat(u(rng), u(rng), u(rng), u(rng));
+        model.SetQuaternion(i, Quaternion(Vector4d(quat.normalized())), a);
+      }
+    q.push_back(a);
+    qd.push_back(b);
+    tau.push_back(c);
+  }
+
+  Data data(model);
+  VectorNd out = VectorNd::Zero(n);
+  MatrixNd H = MatrixNd::Zero(n, n);
+  double checksum = 0.;
+  auto call = [&](long k) {
+    const size_t i = static_cast<size_t>(k) % q.size();
+    switch (algorithm) {
+      case Algorithm::kABA:
+        if (rbdl_form)
+          ForwardDynamics(model, q[i], qd[i], tau[i], out);
+        else
+          ForwardDynamics(model, data, q[i], qd[i], tau[i], out);
+        checksum += out[0];
+        break;
+      case Algorithm::kRNEA:
+        if (rbdl_form)
+          InverseDynamics(model, q[i], qd[i], tau[i], out);
+        else
+          InverseDynamics(model, data, q[i], qd[i], tau[i], out);
+        checksum += out[0];
+        break;
+      case Algorithm::kCRBA:
+        if (rbdl_form)
+          CompositeRigidBodyAlgorithm(model, q[i], H);
+        else
+          CompositeRigidBodyAlgorithm(model, data, q[i], H);
+        checksum += H(0, 0);
+        break;
+    }
+  };
+
+  try {
+    call(0);  // warm-up: first-touch page faults and lazy symbol binding stay outside the count
+    CALLGRIND_START_INSTRUMENTATION;
+    for (long k = 1; k <= calls; ++k)
+      call(k);
+    CALLGRIND_STOP_INSTRUMENTATION;
+  } catch (const Errors::RBDLError& error) {
+    std::cerr << "sinew-callgrind-driver: " << argv[2] << " failed: " << error.what() << "\n";
+    return 1;
+  }
+  if (!std::isfinite(checksum)) {
+    std::cerr << "sinew-callgrind-driver: " << argv[2] << " returned non-finite values\n";
+    return 1;
+  }
+  std::cout << "sinew-callgrind-driver: " << argv[2] << " on " << path << " (nq " << model.q_size
+            << ", nv " << n << "), " << calls << " calls, checksum " << checksum << "\n";
+  return 0;
+}
