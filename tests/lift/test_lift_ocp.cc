@@ -13,26 +13,44 @@ namespace {
 
 TEST(LiftOcp, RowsPerNodeFollowTheSpec) {
   LiftOcpSettings settings;  // 15 / 12 / 15 intervals, 43 nodes
-  const LiftShootingSystem human(Case::HumanOnly, settings.intervals);
+  LiftFormulation authors_code;
+  authors_code.lumbar_coupling_in_dynamics = false;
+  const LiftShootingSystem human(Case::HumanOnly, settings.intervals, authors_code);
   ocp::MultipleShootingProblem problem(human, liftPhases(settings));
   ASSERT_EQ(problem.nodeCount(), 43);
   EXPECT_EQ(problem.variableCount(), 43 * 30 + 43 * 18 + 2);  // §8: 2066
   std::vector<double> durations = {1.5, 0.72, 1.344};
-  const auto rows = [&](int node) {
-    return human.nodeConstraintCount(problem.nodeInfo(node, durations));
+  const auto rows_of = [&](const LiftShootingSystem& system, int node) {
+    return system.nodeConstraintCount(problem.nodeInfo(node, durations));
   };
+  const auto rows = [&](int node) { return rows_of(human, node); };
   EXPECT_EQ(rows(0), 15 + 15 + 4);         // (b): pose, velocities, feet
   EXPECT_EQ(rows(5), 1 + 4);               // (a) phase 1: lumbar coupling, feet
   EXPECT_EQ(rows(15), 6 + 1 + 4 + 2 + 3);  // (c) + (a) phase 2 incl. the hand rows
   EXPECT_EQ(rows(20), 1 + 4 + 2 + 3);
   EXPECT_EQ(rows(27), 3 + 1 + 4 + 2);  // (d) + (a) phase 3
   EXPECT_EQ(rows(42), 3 + 9 + 4 + 2);  // (e)
-  const LiftShootingSystem exo(Case::WithExo, settings.intervals);
-  EXPECT_EQ(exo.nodeConstraintCount(problem.nodeInfo(0, durations)), 15 + 9 + 24 + 4);
+  const LiftShootingSystem exo(Case::WithExo, settings.intervals, authors_code);
+  EXPECT_EQ(rows_of(exo, 0), 15 + 9 + 24 + 4);
   // The ramp of the hand force: 0 at the start of phase 2, the box weight at its end.
   VectorNd lower, upper;
   human.nodeConstraintBounds(problem.nodeInfo(15, durations), lower, upper);
   EXPECT_EQ(lower.size(), rows(15));
+
+  // Default: the coupling is a row of the dynamics; each node requires its
+  // torque pair to vanish instead of the velocity row.
+  const LiftShootingSystem coupled(Case::HumanOnly, settings.intervals);
+  for (int node : {0, 5, 15, 20, 27, 42})
+    EXPECT_EQ(rows_of(coupled, node), rows(node) + (node == 0 || node == 42 ? 1 : 0)) << node;
+  // §10 items 1-2: the 6 phase-1 constraint velocities (feet, box) at the start,
+  // pelvis and box velocities (6) plus the coupling row at the end.
+  LiftFormulation authors_all = authors_code;
+  authors_all.authors_boundary_conditions = true;
+  const LiftShootingSystem authors(Case::HumanOnly, settings.intervals, authors_all);
+  EXPECT_EQ(rows_of(authors, 0), 15 + 6 + 1 + 4);  // G qdot, coupling row, feet
+  EXPECT_EQ(rows_of(authors, 42), 3 + 6 + 1 + 4 + 2);
+  const LiftShootingSystem authors_exo(Case::WithExo, settings.intervals, authors_all);
+  EXPECT_EQ(rows_of(authors_exo, 0), 15 + 9 + (6 + 9) + 1 + 4);
 }
 
 TEST(LiftOcp, DynamicsJacobianMatchesCentralDifferences) {
@@ -64,6 +82,43 @@ TEST(LiftOcp, DynamicsJacobianMatchesCentralDifferences) {
       EXPECT_LT(((plus - minus) / 2e-6 - A.col(j)).cwiseAbs().maxCoeff(),
                 1e-4 * (1. + A.col(j).norm()))
           << "phase " << phase << " state " << j;
+    }
+  }
+}
+
+// The coupling row is an equal and opposite pair of lumbar torques: the coupled
+// dynamics are the spec's dynamics driven additionally by that pair, with the same
+// foot, box and hand forces, and they keep qdot_L1 - qdot_L2 constant.
+TEST(LiftOcp, LumbarCouplingRowIsATorquePairOnTheSpecModel) {
+  for (Case which : {Case::HumanOnly, Case::WithExo}) {
+    LiftModel lift(which);
+    Model& model = lift.mutableModel();
+    const Coordinates& c = lift.coordinates();
+    const int n = static_cast<int>(lift.dofCount());
+    for (Phase phase : {Phase::Bend, Phase::Load, Phase::Lift}) {
+      PhaseConstraints coupled = lift.constraints(phase, false, 1., true);
+      PhaseConstraints spec = lift.constraints(phase);
+      ASSERT_EQ(coupled.set.size(), spec.set.size() + 1);
+      ASSERT_EQ(coupled.rows.lumbar_coupling, static_cast<int>(spec.set.size()));
+      VectorNd q = lift.startPose(), qdot = VectorNd::Zero(n), tau(n);
+      for (int i = 0; i < n; ++i)
+        qdot[i] = 0.2 * std::cos(0.7 * i), tau[i] = 3. * std::sin(1.3 * i);
+      qdot[c.lumbar2] = qdot[c.lumbar1];
+      // A velocity consistent with the spec set's rows: project onto G qdot = 0.
+      MatrixNd G;
+      CalcConstraintsJacobian(model, q, coupled.set, G);
+      qdot -= G.transpose() * (G * G.transpose()).ldlt().solve(G * qdot);
+      VectorNd qddot_coupled(n), qddot_spec(n);
+      ForwardDynamicsConstraintsDirect(model, q, qdot, tau, coupled.set, qddot_coupled);
+      const double pair = coupled.set.force[coupled.rows.lumbar_coupling];
+      VectorNd tau_pair = tau;
+      tau_pair[c.lumbar1] += pair, tau_pair[c.lumbar2] -= pair;
+      ForwardDynamicsConstraintsDirect(model, q, qdot, tau_pair, spec.set, qddot_spec);
+      EXPECT_LT((qddot_coupled - qddot_spec).cwiseAbs().maxCoeff(), 1e-9);
+      EXPECT_LT((coupled.set.force.head(spec.set.size()) - spec.set.force).cwiseAbs().maxCoeff(),
+                1e-8);
+      EXPECT_NEAR(qddot_coupled[c.lumbar1], qddot_coupled[c.lumbar2], 1e-10);
+      EXPECT_GT(std::fabs(pair), 1e-6);  // the pair is not trivially zero here
     }
   }
 }

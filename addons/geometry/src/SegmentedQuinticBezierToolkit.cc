@@ -73,7 +73,7 @@ double SegmentedQuinticBezierToolkit::calcQuinticBezierCurveVal(double u, const 
   checkSixPoints(pts, "calcQuinticBezierCurveVal");
   checkU(u, "calcQuinticBezierCurveVal");
   double d[7];
-  derivativesInU(u, pts, d);
+  derivativesInU(u, pts, d, 0);
   return d[0];
 }
 
@@ -108,24 +108,27 @@ double SegmentedQuinticBezierToolkit::calcQuinticBezierCurveDerivDYDX(double u,
         << order;
     throw Errors::RBDLInvalidParameterError(msg.str());
   }
+  // D_order needs the Taylor terms of x' and y' up to order - 1, i.e. the
+  // u-derivatives of x and y up to `order`.
   double dx[7], dy[7];
-  derivativesInU(u, xpts, dx);
-  derivativesInU(u, ypts, dy);
+  derivativesInU(u, xpts, dx, order);
+  derivativesInU(u, ypts, dy, order);
   if (dx[1] == 0.)
     throw Errors::RBDLInvalidParameterError(
         "SegmentedQuinticBezierToolkit::calcQuinticBezierCurveDerivDYDX: dx/du = 0 (a vertical "
         "tangent)");
+  if (order == 1) return dy[1] / dx[1];
   // Taylor coefficients (in t = u' - u) of x'(u') and of the running D_n(u').
-  const int terms = 7;
-  double xs[terms], series[terms];
+  const int terms = order;
+  double xs[7], series[7];
   double factorial = 1.;
   for (int k = 0; k < terms; ++k) {
     if (k > 0) factorial *= k;
-    xs[k] = (k + 1 < 7 ? dx[k + 1] : 0.) / factorial;
-    series[k] = (k + 1 < 7 ? dy[k + 1] : 0.) / factorial;
+    xs[k] = dx[k + 1] / factorial;
+    series[k] = dy[k + 1] / factorial;
   }
   auto divideByX = [&](double* s, int n) {
-    double out[terms];
+    double out[7];
     for (int k = 0; k < n; ++k) {
       double value = s[k];
       for (int j = 1; j <= k; ++j)
@@ -156,16 +159,26 @@ double SegmentedQuinticBezierToolkit::calcU(double ax, const VectorNd& bezierPts
         << ", " << xmax << "]";
     throw Errors::RBDLInvalidParameterError(msg.str());
   }
-  double d[7];
+  // Power-basis coefficients of B_x - ax and of its derivative, once.
+  const double p0 = bezierPtsX[0], p1 = bezierPtsX[1], p2 = bezierPtsX[2], p3 = bezierPtsX[3],
+               p4 = bezierPtsX[4], p5 = bezierPtsX[5];
+  const double a[6] = {p0 - ax,
+                       -5. * p0 + 5. * p1,
+                       10. * p0 - 20. * p1 + 10. * p2,
+                       -10. * p0 + 30. * p1 - 30. * p2 + 10. * p3,
+                       5. * p0 - 20. * p1 + 30. * p2 - 20. * p3 + 5. * p4,
+                       -p0 + 5. * p1 - 10. * p2 + 10. * p3 - 5. * p4 + p5};
+  double d[2];
   auto f = [&](double u) {
-    derivativesInU(u, bezierPtsX, d, 1);
-    return d[0] - ax;
+    d[0] = ((((a[5] * u + a[4]) * u + a[3]) * u + a[2]) * u + a[1]) * u + a[0];
+    d[1] = (((5. * a[5] * u + 4. * a[4]) * u + 3. * a[3]) * u + 2. * a[2]) * u + a[1];
+    return d[0];
   };
   // Safeguarded Newton on the bracket [0, 1] (B_x is monotone on a section):
   // start from the chord, bisect whenever a Newton step leaves the bracket.
   double lo = 0., hi = 1.;
-  const double flo = f(lo);
-  const double fhi = f(hi);
+  const double flo = p0 - ax;
+  const double fhi = p5 - ax;
   const bool increasing = fhi >= flo;
   double u = fhi != flo ? std::min(1., std::max(0., -flo / (fhi - flo))) : 0.5;
   double fu = f(u);

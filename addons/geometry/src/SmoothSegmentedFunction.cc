@@ -142,6 +142,28 @@ double SmoothSegmentedFunction::calcDerivative(double x, int order) const {
   return Bezier::calcQuinticBezierCurveDerivDYDX(u, _mXVec[i], _mYVec[i], order);
 }
 
+void SmoothSegmentedFunction::calcValueAndDerivative(double x, double& value, double& slope) const {
+  checkReady("calcValueAndDerivative");
+  if (!std::isfinite(x)) {
+    std::ostringstream msg;
+    msg << "SmoothSegmentedFunction '" << _name << "'::calcValueAndDerivative: x = " << x
+        << " is not finite";
+    throw Errors::RBDLInvalidParameterError(msg.str());
+  }
+  if (x < _x0) {
+    value = _y0 + _dydx0 * (x - _x0), slope = _dydx0;
+    return;
+  }
+  if (x > _x1) {
+    value = _y1 + _dydx1 * (x - _x1), slope = _dydx1;
+    return;
+  }
+  const int i = Bezier::calcIndex(x, _mXVec);
+  const double u = Bezier::calcU(x, _mXVec[i], kUTolerance, kUMaxIterations);
+  value = Bezier::calcQuinticBezierCurveVal(u, _mYVec[i]);
+  slope = Bezier::calcQuinticBezierCurveDerivDYDX(u, _mXVec[i], _mYVec[i], 1);
+}
+
 double SmoothSegmentedFunction::calcInverseValue(double y, double xGuess) const {
   checkReady("calcInverseValue");
   int best = -1;

@@ -405,9 +405,10 @@ void Millard2016TorqueMuscle::updTorqueMuscleInfo(double a, double q, double qdo
   const double thetaA = (theta - thetaStar) / sA + thetaStar;
   const double thetaP = theta - mPassiveCurveAngleOffset;
   // Unblended curve values and slopes.
-  const double fA = mTaCurve.calcValue(thetaA), dfA = mTaCurve.calcDerivative(thetaA, 1);
-  const double fP = mTpCurve.calcValue(thetaP), dfP = mTpCurve.calcDerivative(thetaP, 1);
-  const double fV = mTvCurve.calcValue(w), dfV = mTvCurve.calcDerivative(w, 1);
+  double fA, dfA, fP, dfP, fV, dfV;
+  mTaCurve.calcValueAndDerivative(thetaA, fA, dfA);
+  mTpCurve.calcValueAndDerivative(thetaP, fP, dfP);
+  mTvCurve.calcValueAndDerivative(w, fV, dfV);
   const double tA = (1. - mTaLambda) * fA + mTaLambda * 1.;
   const double tP = (1. - mTpLambda) * fP;
   const double tV = (1. - mTvLambda) * fV + mTvLambda * mTvLambdaMax;

@@ -4,6 +4,8 @@
 #include <rbdl/rbdl_errors.h>
 
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <sstream>
 
 namespace sinew {
@@ -144,8 +146,54 @@ void LiftModel::addHuman() {
   c.wrist = first + 11;
 }
 
+namespace {
+
+/// qdot_a - qdot_b = 0 as one constraint row: G = e_a - e_b, gamma = 0 (the
+/// row is constant in q), no position-level error (the angles keep their offset).
+class JointVelocityCoupling : public Constraint {
+ public:
+  JointVelocityCoupling(int a, int b, const char* name)
+      : Constraint(name, ConstraintTypeCustom, 1, std::numeric_limits<unsigned int>::max()),
+        a_(a),
+        b_(b) {
+    velocityConstraint[0] = true;
+  }
+  void bind(const Model&) override {}
+  void calcConstraintJacobian(Model&, const double, const VectorNd&, const VectorNd&, MatrixNd& G,
+                              ConstraintCache&, bool) override {
+    G.row(rowInSystem).setZero();
+    G(rowInSystem, a_) = 1., G(rowInSystem, b_) = -1.;
+  }
+  void calcGamma(Model&, const double, const VectorNd&, const VectorNd&, const MatrixNd&,
+                 VectorNd& gamma, ConstraintCache&, bool) override {
+    gamma[rowInSystem] = 0.;
+  }
+  void calcPositionError(Model&, const double, const VectorNd&, VectorNd& err, ConstraintCache&,
+                         bool) override {
+    err[rowInSystem] = 0.;
+  }
+  void calcVelocityError(Model&, const double, const VectorNd&, const VectorNd& qdot,
+                         const MatrixNd&, VectorNd& derr, ConstraintCache&, bool) override {
+    derr[rowInSystem] = qdot[a_] - qdot[b_];
+  }
+  // A generalised force on two joints, not a force on a body point: no body forces.
+  void calcConstraintForces(Model&, const double, const VectorNd&, const VectorNd&, const MatrixNd&,
+                            const VectorNd&, std::vector<unsigned int>& bodies,
+                            std::vector<SpatialTransform>& frames,
+                            std::vector<SpatialVector>& forces, ConstraintCache&, bool,
+                            bool) override {
+    bodies.clear(), frames.clear(), forces.clear();
+  }
+
+ private:
+  int a_, b_;
+};
+
+}  // namespace
+
 PhaseConstraints LiftModel::constraints(Phase phase, bool exo_baumgarte,
-                                        double baumgarte_time_constant) const {
+                                        double baumgarte_time_constant,
+                                        bool lumbar_coupling) const {
   if (exo_baumgarte && !(baumgarte_time_constant > 0.)) {
     std::ostringstream msg;
     msg << "LiftModel::constraints: the Baumgarte time constant must be positive, got "
@@ -197,6 +245,11 @@ PhaseConstraints LiftModel::constraints(Phase phase, bool exo_baumgarte,
     rows.exo_weld[2] =
         weld(upper_trunk, points::trunk_strap, exo_torso_module, points::torso_module_strap,
              exo_baumgarte, baumgarte_time_constant, "exo_trunk");
+  }
+  if (lumbar_coupling) {
+    rows.lumbar_coupling = static_cast<int>(cs.size());
+    cs.AddCustomConstraint(std::make_shared<JointVelocityCoupling>(
+        coordinates_.lumbar1, coordinates_.lumbar2, "lumbar_coupling"));
   }
   cs.Bind(model_);
   return result;

@@ -1,6 +1,7 @@
 // The lift study's OCP (see lift_ocp.h; lift-model.md §7).
 #include "lift/lift_ocp.h"
 
+#include "lift/analysis.h"
 #include "lift/simulation.h"
 
 #include <rbdl/rbdl_errors.h>
@@ -69,10 +70,10 @@ std::vector<ocp::PhaseSpec> liftPhases(const LiftOcpSettings& s) {
           {"lift", s.intervals[2], 0.8 * 1.68, 0.5, 1.2 * 0.8 * 1.68}};
 }
 
-LiftShootingSystem::LiftShootingSystem(Case which, const std::array<int, 3>& intervals)
-    : lift_(which), muscles_(lift_), intervals_(intervals) {
-  for (Phase p : {Phase::Bend, Phase::Load, Phase::Lift})
-    phases_.push_back(lift_.constraints(p));
+LiftShootingSystem::LiftShootingSystem(Case which, const std::array<int, 3>& intervals,
+                                       LiftFormulation formulation)
+    : lift_(which), muscles_(lift_), intervals_(intervals), formulation_(formulation) {
+  buildPhases();
   start_pose_ = lift_.startPose();
 }
 
@@ -81,9 +82,18 @@ LiftShootingSystem::LiftShootingSystem(const LiftShootingSystem& other)
       lift_(other.lift_.which()),
       muscles_(lift_),
       intervals_(other.intervals_),
+      formulation_(other.formulation_),
       start_pose_(other.start_pose_) {
-  for (Phase p : {Phase::Bend, Phase::Load, Phase::Lift})
-    phases_.push_back(lift_.constraints(p));
+  buildPhases();
+}
+
+void LiftShootingSystem::buildPhases() {
+  for (Phase p : {Phase::Bend, Phase::Load, Phase::Lift}) {
+    phases_.push_back(lift_.constraints(p, false, 1., formulation_.lumbar_coupling_in_dynamics));
+    // The phases' KKT matrices are regular (independent rows), so partial-
+    // pivoting LU suffices and costs half of RBDL's default QR.
+    phases_.back().set.SetSolver(LinearSolverPartialPivLU);
+  }
 }
 
 std::unique_ptr<ocp::ShootingSystem> LiftShootingSystem::clone() const {
@@ -94,26 +104,47 @@ int LiftShootingSystem::controlSize() const {
   return LiftMuscles::kMtgCount + (lift_.hasExo() ? 2 : 0);
 }
 
+JointTorqueDerivatives LiftShootingSystem::actuation(const VectorNd& q, const VectorNd& qdot,
+                                                     const VectorNd& u, MatrixNd* dtau_du) const {
+  JointTorqueDerivatives d =
+      muscles_.netJointTorqueDerivatives(q, qdot, u.head(LiftMuscles::kMtgCount));
+  const int motors[2] = {lift_.hasExo() ? lift_.coordinates().exo_hip_motor : -1,
+                         lift_.hasExo() ? lift_.coordinates().exo_lumbar_motor : -1};
+  if (lift_.hasExo())
+    for (int k = 0; k < 2; ++k)
+      d.tau[motors[k]] += kExoMotorPeakTorque * u[LiftMuscles::kMtgCount + k];
+  if (dtau_du != nullptr) {
+    *dtau_du = MatrixNd::Zero(q.size(), controlSize());
+    const auto& mtgs = muscles_.mtgs();
+    for (int k = 0; k < LiftMuscles::kMtgCount; ++k)
+      (*dtau_du)(mtgs[static_cast<size_t>(k)].coordinate, k) = d.dtau_dactivation[k];
+    if (lift_.hasExo())
+      for (int k = 0; k < 2; ++k)
+        (*dtau_du)(motors[k], LiftMuscles::kMtgCount + k) = kExoMotorPeakTorque;
+  }
+  return d;
+}
+
 LiftNodeState LiftShootingSystem::evaluateNode(int phase, const VectorNd& x, const VectorNd& u) {
+  LiftNodeState s = accelerations(phase, x, u);
+  s.forces = lift_.forces(phases_[static_cast<size_t>(phase)], s.q, s.lambda);
+  return s;
+}
+
+LiftNodeState LiftShootingSystem::accelerations(int phase, const VectorNd& x, const VectorNd& u) {
   const int n = static_cast<int>(lift_.dofCount());
   LiftNodeState s;
   s.q = x.head(n), s.qdot = x.tail(n);
-  s.tau = muscles_.netJointTorques(s.q, s.qdot, u.head(LiftMuscles::kMtgCount));
-  if (lift_.hasExo()) {
-    s.tau[lift_.coordinates().exo_hip_motor] += kExoMotorPeakTorque * u[LiftMuscles::kMtgCount];
-    s.tau[lift_.coordinates().exo_lumbar_motor] +=
-        kExoMotorPeakTorque * u[LiftMuscles::kMtgCount + 1];
-  }
+  s.tau = actuation(s.q, s.qdot, u, nullptr).tau;
   PhaseConstraints& pc = phases_[static_cast<size_t>(phase)];
   s.qddot.resize(n);
   ForwardDynamicsConstraintsDirect(lift_.mutableModel(), s.q, s.qdot, s.tau, pc.set, s.qddot);
   s.lambda = pc.set.force;
-  s.forces = lift_.forces(pc, s.q, s.lambda);
   return s;
 }
 
 void LiftShootingSystem::dynamics(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot) {
-  const LiftNodeState s = evaluateNode(phase, x, u);
+  const LiftNodeState s = accelerations(phase, x, u);
   xdot.resize(x.size());
   xdot << s.qdot, s.qddot;
 }
@@ -121,41 +152,50 @@ void LiftShootingSystem::dynamics(int phase, const VectorNd& x, const VectorNd& 
 void LiftShootingSystem::dynamicsJacobian(int phase, const VectorNd& x, const VectorNd& u,
                                           VectorNd& xdot, MatrixNd& A, MatrixNd& B) {
   const int n = static_cast<int>(lift_.dofCount()), nx = 2 * n, nu = controlSize();
-  dynamics(phase, x, u, xdot);
-  // The KKT matrix of the nominal solve: d qddot / d tau = first n rows of its inverse.
-  const PhaseConstraints& pc = phases_[static_cast<size_t>(phase)];
-  const Eigen::PartialPivLU<MatrixNd> kkt(pc.set.A);
-  B = MatrixNd::Zero(nx, nu);
+  Model& model = lift_.mutableModel();
+  ConstraintSet& cs = phases_[static_cast<size_t>(phase)].set;
+  const int m = static_cast<int>(cs.size());
   const VectorNd q = x.head(n), qdot = x.tail(n);
-  VectorNd rhs = VectorNd::Zero(pc.set.A.rows());
-  const auto response = [&](int coordinate) {
-    rhs.setZero();
-    rhs[coordinate] = 1.;
-    return VectorNd(kkt.solve(rhs).head(n));
+  MatrixNd dtau_du;
+  const JointTorqueDerivatives act = actuation(q, qdot, u, &dtau_du);
+  VectorNd qddot(n);
+  ForwardDynamicsConstraintsDirect(model, q, qdot, act.tau, cs, qddot);
+  const VectorNd lambda = cs.force;
+  const Eigen::PartialPivLU<MatrixNd> kkt(cs.A);  // [H G^T; G 0] of this solve
+  xdot.resize(nx);
+  xdot << qdot, qddot;
+
+  // With qddot and lambda frozen, the KKT conditions read R(q, qdot) = tau(q, qdot, u) with
+  // R = [H qddot + C - G^T lambda; G qddot - gamma]; differentiating,
+  // KKT [d qddot; -d lambda] = d tau - dR. dR by forward differences of R (no
+  // factorisation, no MTGs), d tau exactly.
+  const auto residual = [&](const VectorNd& qq, const VectorNd& vv, VectorNd& r) {
+    CalcConstrainedSystemVariables(model, qq, vv, act.tau, cs);
+    r.resize(n + m);
+    r.head(n) = cs.H * qddot + cs.C - cs.G.transpose() * lambda;
+    r.tail(m) = cs.G * qddot - cs.gamma;
   };
-  const auto& mtgs = muscles_.mtgs();
-  for (int k = 0; k < LiftMuscles::kMtgCount; ++k) {
-    const JointMtg& m = mtgs[static_cast<size_t>(k)];
-    RigidBodyDynamics::Addons::Muscle::TorqueMuscleInfo info;
-    m.muscle.calcTorqueMuscleInfo(m.coordinate_factor * q[m.coordinate],
-                                  m.coordinate_factor * qdot[m.coordinate], u[k], info);
-    B.block(n, k, n, 1) = response(m.coordinate) * info.DjointTorque_Dactivation;
-  }
-  if (lift_.hasExo()) {
-    B.block(n, LiftMuscles::kMtgCount, n, 1) =
-        response(lift_.coordinates().exo_hip_motor) * kExoMotorPeakTorque;
-    B.block(n, LiftMuscles::kMtgCount + 1, n, 1) =
-        response(lift_.coordinates().exo_lumbar_motor) * kExoMotorPeakTorque;
-  }
-  A.resize(nx, nx);
-  VectorNd perturbed = x, xdot_plus(nx);
+  VectorNd r0, r;
+  residual(q, qdot, r0);
+  MatrixNd rhs = MatrixNd::Zero(n + m, nx + nu);
+  VectorNd qq = q, vv = qdot;
   for (int j = 0; j < nx; ++j) {
-    const double h = 1e-7 * std::max(1., std::fabs(x[j]));
-    perturbed[j] = x[j] + h;
-    dynamics(phase, perturbed, u, xdot_plus);
-    perturbed[j] = x[j];
-    A.col(j) = (xdot_plus - xdot) / h;
+    double& entry = j < n ? qq[j] : vv[j - n];
+    const double original = entry, h = 1e-7 * std::max(1., std::fabs(original));
+    entry = original + h;
+    residual(qq, vv, r);
+    entry = original;
+    rhs.col(j) = (r0 - r) / h;
   }
+  for (int i = 0; i < n; ++i)
+    rhs(i, i) += act.dtau_dq[i], rhs(i, n + i) += act.dtau_dqdot[i];
+  rhs.block(0, nx, n, nu) = dtau_du;
+  const MatrixNd solution = kkt.solve(rhs);
+  A = MatrixNd::Zero(nx, nx);
+  A.topRightCorner(n, n).setIdentity();
+  A.bottomRows(n) = solution.topLeftCorner(n, nx);
+  B = MatrixNd::Zero(nx, nu);
+  B.bottomRows(n) = solution.topRightCorner(n, nu);
 }
 
 double LiftShootingSystem::runningCost(int, const VectorNd&, const VectorNd& u) {
@@ -199,8 +239,18 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
         for (int k = 0; k < 3; ++k)
           add(err[phases_[0].rows.exo_weld[w] + k], 0., 0., 1.);
     }
-    for (int i = 0; i < n; ++i)
-      add(values ? s->qdot[i] : 0., 0., 0., 1.);
+    if (formulation_.authors_boundary_conditions) {
+      // Only the phase-1 constraint velocities G qdot (feet, box, exo welds).
+      const ConstraintSet& set = phases_[0].set;
+      VectorNd errd = VectorNd::Zero(set.size());
+      if (values)
+        CalcConstraintsVelocityError(m, s->q, s->qdot, const_cast<ConstraintSet&>(set), errd, true);
+      for (Eigen::Index r = 0; r < errd.size(); ++r)
+        add(errd[r], 0., 0., 1.);
+    } else {
+      for (int i = 0; i < n; ++i)
+        add(values ? s->qdot[i] : 0., 0., 0., 1.);
+    }
   }
   // (c) start of phase 2: the grip point reaches the handle, hand pitch = box pitch.
   if (phase2_start) {
@@ -242,12 +292,25 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
     for (int k = 0; k < 3; ++k)
       add(values ? s->q[model_index[k]] : 0., kEventPoses[3][human_only[k]],
           kEventPoses[3][human_only[k]], 1.);
-    for (int j : c.actuatedHumanJoints())
-      add(values ? s->qdot[j] : 0., 0., 0., 1.);
+    if (formulation_.authors_boundary_conditions) {
+      for (int j : {c.pelvis_x, c.pelvis_z, c.pelvis_pitch, c.box_x, c.box_z, c.box_pitch})
+        add(values ? s->qdot[j] : 0., 0., 0., 1.);
+    } else {
+      for (int j : c.actuatedHumanJoints())
+        add(values ? s->qdot[j] : 0., 0., 0., 1.);
+    }
   }
-  // (a) path constraints.
-  if (node.node != 0 && !node.last)
+  // (a) path constraints. The lumbar coupling is implied where all velocities
+  // are zero, and everywhere when it is a row of the dynamics.
+  const bool at_rest = !formulation_.authors_boundary_conditions && (node.node == 0 || node.last);
+  if (!formulation_.lumbar_coupling_in_dynamics && !at_rest)
     add(values ? s->qdot[c.lumbar1] - s->qdot[c.lumbar2] : 0., 0., 0., 1.);
+  // With the coupling in the dynamics its torque pair must vanish at every node,
+  // so that the node dynamics are exactly the spec's (MTGs alone drive each joint).
+  if (formulation_.lumbar_coupling_in_dynamics) {
+    const int row = phases_[static_cast<size_t>(phase)].rows.lumbar_coupling;
+    add(values ? s->lambda[row] : 0., 0., 0., 10.);
+  }
   add(values ? f->heel.fz : 0., 0., kInf, kForceScale);
   add(values ? f->toe_z : 0., 0., kInf, kForceScale);
   const double normal = values ? f->heel.fz + f->toe_z : 0.;
@@ -340,7 +403,8 @@ VectorNd LiftShootingSystem::stateScale() const {
 }
 
 ocp::ShootingTrajectory liftInitialGuess(const ocp::MultipleShootingProblem& problem,
-                                         const LiftModel& lift) {
+                                         const LiftModel& lift, bool static_activations) {
+  const LiftMuscles muscles(lift);
   std::vector<double> durations;
   for (const ocp::PhaseSpec& p : problem.phases())
     durations.push_back(p.duration_guess);
@@ -370,6 +434,17 @@ ocp::ShootingTrajectory liftInitialGuess(const ocp::MultipleShootingProblem& pro
     x.head(n) = q;
     VectorNd u = VectorNd::Zero(nu);
     u.head(LiftMuscles::kMtgCount).setConstant(0.1);
+    if (static_activations) {
+      // Hold the node's pose: the activations of its static inverse dynamics
+      // (clipped to [0, 1]); poses the constraints cannot hold keep 0.1.
+      try {
+        const StaticEquilibrium e =
+            staticEquilibrium(lift, muscles, static_cast<Phase>(info.phase + 1), q);
+        for (int m = 0; m < LiftMuscles::kMtgCount; ++m)
+          if (std::isfinite(e.activations[m])) u[m] = std::min(1., std::max(0., e.activations[m]));
+      } catch (const RigidBodyDynamics::Errors::RBDLError&) {
+      }
+    }
     guess.states.push_back(x);
     guess.controls.push_back(u);
   }

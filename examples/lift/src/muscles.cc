@@ -130,6 +130,12 @@ double LiftMuscles::mtgTorque(int k, const VectorNd& q, const VectorNd& qdot,
 
 VectorNd LiftMuscles::netJointTorques(const VectorNd& q, const VectorNd& qdot,
                                       const VectorNd& activations) const {
+  return netJointTorqueDerivatives(q, qdot, activations).tau;
+}
+
+JointTorqueDerivatives LiftMuscles::netJointTorqueDerivatives(const VectorNd& q,
+                                                              const VectorNd& qdot,
+                                                              const VectorNd& activations) const {
   checkState(q, qdot, "netJointTorques");
   if (activations.size() != kMtgCount) {
     std::ostringstream msg;
@@ -137,13 +143,28 @@ VectorNd LiftMuscles::netJointTorques(const VectorNd& q, const VectorNd& qdot,
         << activations.size();
     throw RBDLSizeMismatchError(msg.str());
   }
-  VectorNd tau = VectorNd::Zero(dof_count_);
+  JointTorqueDerivatives d;
+  d.tau = VectorNd::Zero(dof_count_);
+  d.dtau_dq = VectorNd::Zero(dof_count_);
+  d.dtau_dqdot = VectorNd::Zero(dof_count_);
+  d.dtau_dactivation = VectorNd::Zero(kMtgCount);
+  TorqueMuscleInfo info;
+  for (int k = 0; k < kMtgCount; ++k) {
+    const JointMtg& m = mtgs_[static_cast<size_t>(k)];
+    const int i = m.coordinate;
+    const double c = m.coordinate_factor;
+    m.muscle.calcTorqueMuscleInfo(c * q[i], c * qdot[i], activations[k], info);
+    d.tau[i] += info.jointTorque;
+    d.dtau_dq[i] += c * info.DjointTorque_DjointAngle;
+    d.dtau_dqdot[i] += c * info.DjointTorque_DjointAngularVelocity;
+    d.dtau_dactivation[k] = info.DjointTorque_Dactivation;
+  }
   for (int j = 0; j < kJointCount; ++j) {
     const int i = joint_coordinates_[j];
-    tau[i] = mtgTorque(2 * j, q, qdot, activations[2 * j]) +
-             mtgTorque(2 * j + 1, q, qdot, activations[2 * j + 1]) - damping_[j] * qdot[i];
+    d.tau[i] -= damping_[j] * qdot[i];
+    d.dtau_dqdot[i] -= damping_[j];
   }
-  return tau;
+  return d;
 }
 
 VectorNd LiftMuscles::activationsFor(const VectorNd& q, const VectorNd& qdot,

@@ -135,7 +135,8 @@ double parseNumber(const std::string& option, const char* text) {
   return value;
 }
 
-bool runPlotScript(const std::string& kind, const std::string& folder) {
+bool runPlotScript(const std::string& kind, const std::string& folder,
+                   const std::vector<std::string>& extra) {
   std::cout << std::flush;  // keep the program's report before the script's
 #ifdef SINEW_LIFT_PLOT_SCRIPT
   const std::string script = SINEW_LIFT_PLOT_SCRIPT;
@@ -146,8 +147,10 @@ bool runPlotScript(const std::string& kind, const std::string& folder) {
     std::cerr << "plots skipped: /usr/bin/python3 or " << script << " not found\n";
     return false;
   }
-  const std::string command =
-      "/usr/bin/python3 '" + script + "' " + kind + " '" + folder + "' 1>&2";
+  std::string command = "/usr/bin/python3 '" + script + "' " + kind + " '" + folder + "'";
+  for (const std::string& argument : extra)
+    command += " '" + argument + "'";
+  command += " 1>&2";
   if (std::system(command.c_str()) != 0) {
     std::cerr << "plots failed: " << command << "\n";
     return false;

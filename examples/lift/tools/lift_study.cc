@@ -4,6 +4,9 @@
 //   lift-study [--case human|exo] [--solver ipopt|slsqp] [--quick] [--intervals N1,N2,N3]
 //              [--tolerance 1e-8] [--max-iterations N] [--time-limit S]
 //              [--warm-start DIR] [--out DIR] [--no-plots]
+//              [--lumbar-coupling dynamics|nodes] [--authors-boundary-conditions]
+//              [--data DIR] [--compare-with DIR] [--ipopt-print-level N]
+#include "lift/analysis.h"
 #include "lift/lift_ocp.h"
 #include "lift/output.h"
 #include "lift/simulation.h"
@@ -12,6 +15,7 @@
 #include <rbdl/rbdl_errors.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
@@ -20,16 +24,21 @@
 
 using namespace sinew::lift;
 using namespace sinew;
+using RigidBodyDynamics::Model;
+using RigidBodyDynamics::Math::Vector3d;
 
 namespace {
 
 const double kDeg = 180. / M_PI;
 
 int usage(const std::string& message) {
-  std::cerr << "lift-study: " << message << "\n"
-            << "usage: lift-study [--case human|exo] [--solver ipopt|slsqp] [--quick]\n"
-            << "                  [--intervals N1,N2,N3] [--tolerance 1e-8] [--max-iterations N]\n"
-            << "                  [--time-limit S] [--warm-start DIR] [--out DIR] [--no-plots]\n";
+  std::cerr
+      << "lift-study: " << message << "\n"
+      << "usage: lift-study [--case human|exo] [--solver ipopt|slsqp] [--quick]\n"
+      << "                  [--intervals N1,N2,N3] [--tolerance 1e-8] [--max-iterations N]\n"
+      << "                  [--time-limit S] [--warm-start DIR] [--out DIR] [--no-plots]\n"
+      << "                  [--lumbar-coupling dynamics|nodes] [--authors-boundary-conditions]\n"
+      << "                  [--data DIR] [--compare-with DIR]\n";
   return 2;
 }
 
@@ -53,13 +62,45 @@ ocp::ShootingTrajectory readWarmStart(const std::string& dir,
   return t;
 }
 
+/// Net moment across L5/S1 (N m): the lumbar-1 joint torque plus, when the
+/// lumbar coupling is a row of the dynamics, its torque pair (zero at nodes).
+double l5s1Moment(const LiftShootingSystem& system, int phase, const LiftNodeState& s) {
+  const int row = system.phaseConstraints(phase).rows.lumbar_coupling;
+  return s.tau[system.model().coordinates().lumbar1] + (row >= 0 ? s.lambda[row] : 0.);
+}
+
+/// The recorded subject's lift (inverse dynamics of the stoop2 trial) as
+/// recorded.csv for the comparison plots; skipped with a note without the data.
+void writeRecordedLift(const std::string& data_dir, const std::string& path) {
+  if (!std::filesystem::exists(data_dir + "/q_stoop2.csv")) {
+    std::cout << "No recorded trial at " << data_dir << " (--data): recorded.csv not written\n";
+    return;
+  }
+  const LiftModel human(Case::HumanOnly);
+  const LiftMuscles muscles(human);
+  const RecordedLiftAnalysis r = analyseRecordedLift(human, muscles, loadStoop2(data_dir));
+  std::vector<std::string> header = {"t"};
+  for (const char* prefix : {"q_", "tau_"})
+    for (const std::string& n : human.coordinateNames())
+      header.push_back(prefix + n);
+  std::vector<std::vector<double>> rows;
+  for (size_t i = 0; i < r.time.size(); ++i) {
+    std::vector<double> row = {r.time[i]};
+    row.insert(row.end(), r.q[i].data(), r.q[i].data() + r.q[i].size());
+    row.insert(row.end(), r.tau[i].data(), r.tau[i].data() + r.tau[i].size());
+    rows.push_back(row);
+  }
+  writeCsv(path, header, rows);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string case_name = "human", solver = "ipopt", out_dir, warm_start;
+  std::string case_name = "human", solver = "ipopt", out_dir, warm_start, compare_with;
+  std::string data_dir = "../shared/data/stoop2";
   LiftOcpSettings settings;
   ocp::SolverOptions solver_options;
-  bool plots = true, quick = false;
+  bool plots = true, quick = false, static_guess = false;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
@@ -90,23 +131,50 @@ int main(int argc, char** argv) {
         out_dir = argv[++i];
       else if (arg == "--no-plots")
         plots = false;
+      else if (arg == "--ipopt-print-level" && has_value)
+        solver_options.ipopt_print_level = static_cast<int>(parseNumber(arg, argv[++i]));
+      else if (arg == "--guess" && has_value) {
+        const std::string kind = argv[++i];
+        if (kind != "naive" && kind != "static")
+          return usage("--guess takes 'naive' or 'static', got '" + kind + "'");
+        static_guess = kind == "static";
+      } else if (arg == "--data" && has_value)
+        data_dir = argv[++i];
+      else if (arg == "--compare-with" && has_value)
+        compare_with = argv[++i];
+      else if (arg == "--lumbar-coupling" && has_value) {
+        const std::string where = argv[++i];
+        if (where != "dynamics" && where != "nodes")
+          return usage("--lumbar-coupling takes 'dynamics' or 'nodes', got '" + where + "'");
+        settings.formulation.lumbar_coupling_in_dynamics = where == "dynamics";
+      } else if (arg == "--authors-boundary-conditions")
+        settings.formulation.authors_boundary_conditions = true;
       else
         return usage("unknown or incomplete argument '" + arg + "'");
     }
     settings.which = parseCase(case_name);
     if (quick)
-      settings.intervals = {3, 3, 3}, settings.tolerance = std::max(settings.tolerance, 1e-6);
+      settings.intervals = {5, 4, 5}, settings.tolerance = std::max(settings.tolerance, 1e-5);
     if (out_dir.empty()) out_dir = std::string("lift-study-") + caseName(settings.which);
+    if (compare_with.empty()) {
+      // The other case's results next to ours, if a previous run left them.
+      const std::filesystem::path sibling =
+          std::filesystem::path(out_dir).parent_path() /
+          (std::string("lift-study-") +
+           caseName(settings.which == Case::HumanOnly ? Case::WithExo : Case::HumanOnly));
+      if (std::filesystem::exists(sibling / "summary.json")) compare_with = sibling.string();
+    }
 
-    const LiftShootingSystem system(settings.which, settings.intervals);
+    const LiftShootingSystem system(settings.which, settings.intervals, settings.formulation);
     ocp::ShootingOptions shooting;
     shooting.integrator.absolute_tolerance = shooting.integrator.relative_tolerance =
         settings.tolerance;
     shooting.threads = settings.threads;
     ocp::MultipleShootingProblem problem(system, liftPhases(settings), shooting);
     const int nx = system.stateSize(), nu = system.controlSize();
-    problem.setInitialGuess(warm_start.empty() ? liftInitialGuess(problem, system.model())
-                                               : readWarmStart(warm_start, problem, nx, nu));
+    problem.setInitialGuess(warm_start.empty()
+                                ? liftInitialGuess(problem, system.model(), static_guess)
+                                : readWarmStart(warm_start, problem, nx, nu));
     StagedFolder out(out_dir);
     std::cout << "Lift study, case " << caseName(settings.which) << ", solver " << solver << ": "
               << settings.intervals[0] << "/" << settings.intervals[1] << "/"
@@ -179,31 +247,96 @@ int main(int argc, char** argv) {
       for (const PlanarWrench& w : f.exo_interaction)
         frow.insert(frow.end(), {w.fx, w.fz, w.my});
       force_rows.push_back(frow);
-      peak_lumbar = std::max(peak_lumbar, (s.q[c.lumbar1] + s.q[c.lumbar2]) * kDeg);
-      peak_l5s1 = std::min(peak_l5s1, s.tau[c.lumbar1]);
-      peak_knee = std::max(peak_knee, s.q[c.knee] * kDeg);
-      peak_hip = std::max(peak_hip, -s.q[c.hip] * kDeg);
-      if (std::fabs(s.tau[c.knee]) > std::fabs(peak_knee_torque)) peak_knee_torque = s.tau[c.knee];
-      if (lift.hasExo()) {
-        hip_motor_min = std::min(hip_motor_min, s.q[c.exo_hip_motor]);
-        hip_motor_max = std::max(hip_motor_max, s.q[c.exo_hip_motor]);
-        lumbar_motor_min = std::min(lumbar_motor_min, s.q[c.exo_lumbar_motor]);
-        lumbar_motor_max = std::max(lumbar_motor_max, s.q[c.exo_lumbar_motor]);
-        hip_motor_speed = std::max(hip_motor_speed, std::fabs(s.qdot[c.exo_hip_motor]) * kDeg);
-        const double th = kExoMotorPeakTorque * u[LiftMuscles::kMtgCount];
-        const double tl = kExoMotorPeakTorque * u[LiftMuscles::kMtgCount + 1];
-        if (std::fabs(th) > std::fabs(hip_motor_torque)) hip_motor_torque = th;
-        if (std::fabs(tl) > std::fabs(lumbar_motor_torque)) lumbar_motor_torque = tl;
-        for (int w = 0; w < 3; ++w) {
-          PlanarWrench& p = peak_interaction[static_cast<size_t>(w)];
-          const PlanarWrench& v = f.exo_interaction[static_cast<size_t>(w)];
-          if (std::fabs(v.fx) > std::fabs(p.fx)) p.fx = v.fx;
-          if (std::fabs(v.fz) > std::fabs(p.fz)) p.fz = v.fz;
-          if (std::fabs(v.my) > std::fabs(p.my)) p.my = v.my;
+    }
+
+    // Dense samples: each interval integrated from its node, `kSamples` per interval.
+    constexpr int kSamples = 10;
+    LiftModel kinematics(settings.which);
+    Model& km = kinematics.mutableModel();
+    const std::vector<std::pair<std::string, std::pair<unsigned int, Vector3d>>> stick = {
+        {"toe", {lift.foot, points::toe}},
+        {"heel", {lift.foot, points::heel}},
+        {"ankle", {lift.foot, Vector3d::Zero()}},
+        {"knee", {lift.shank, Vector3d::Zero()}},
+        {"hip", {lift.thigh, Vector3d::Zero()}},
+        {"lumbar1", {lift.middle_trunk, Vector3d::Zero()}},
+        {"lumbar2", {lift.upper_trunk, Vector3d::Zero()}},
+        {"neck", {lift.head, Vector3d::Zero()}},
+        {"head", {lift.head, Vector3d(0., 0., 0.22)}},  // schematic head top
+        {"shoulder", {lift.upper_arm, Vector3d::Zero()}},
+        {"elbow", {lift.lower_arm, Vector3d::Zero()}},
+        {"wrist", {lift.hand, Vector3d::Zero()}},
+        {"grip", {lift.hand, points::grip}},
+        {"box1", {lift.box, Vector3d(-0.125, 0., -0.125)}},  // §3 sagittal outline
+        {"box2", {lift.box, Vector3d(0.125, 0., -0.125)}},
+        {"box3", {lift.box, Vector3d(0.125, 0., 0.225)}},
+        {"box4", {lift.box, Vector3d(-0.125, 0., 0.225)}},
+        {"exo_pelvis", {lift.exo_pelvis_module, Vector3d::Zero()}},
+        {"exo_thigh", {lift.exo_thigh_module, Vector3d::Zero()}},
+        {"exo_trunk", {lift.exo_torso_module, Vector3d::Zero()}}};
+    const size_t stick_points = lift.hasExo() ? stick.size() : stick.size() - 3;
+    std::vector<std::string> trajectory_header = {"t", "phase"};
+    trajectory_header.insert(trajectory_header.end(), header.begin() + 3, header.end());
+    trajectory_header.insert(trajectory_header.end(), force_header.begin() + 1, force_header.end());
+    for (size_t p = 0; p < stick_points; ++p)
+      trajectory_header.insert(trajectory_header.end(),
+                               {"px_" + stick[p].first, "pz_" + stick[p].first});
+    std::vector<std::vector<double>> trajectory_rows;
+    for (int k = 0; k < problem.intervalCount(); ++k) {
+      const ocp::NodeInfo info = problem.nodeInfo(k, t.durations);
+      const auto samples = problem.integrateInterval(t, k, kSamples);
+      const bool last_interval = k + 1 == problem.intervalCount();
+      for (int j = 0; j <= kSamples; ++j) {
+        if (j == kSamples && !last_interval) break;  // the next interval's first sample
+        const double w = static_cast<double>(j) / kSamples;
+        const VectorNd& x = samples[static_cast<size_t>(j)].second;
+        const VectorNd u = (1. - w) * t.controls[static_cast<size_t>(k)] +
+                           w * t.controls[static_cast<size_t>(k) + 1];
+        const LiftNodeState s = evaluator.evaluateNode(info.phase, x, u);
+        const PhaseForces& f = s.forces;
+        std::vector<double> row = {samples[static_cast<size_t>(j)].first,
+                                   static_cast<double>(info.phase + 1)};
+        row.insert(row.end(), x.data(), x.data() + nx);
+        row.insert(row.end(), u.data(), u.data() + nu);
+        row.insert(row.end(), s.tau.data(), s.tau.data() + s.tau.size());
+        row.insert(row.end(), {f.heel.fx, f.heel.fz, f.toe_z, f.grip.fx, f.grip.fz, f.proximal_x,
+                               f.hand_weld.fx, f.hand_weld.fz, f.hand_weld.my});
+        for (const PlanarWrench& e : f.exo_interaction)
+          row.insert(row.end(), {e.fx, e.fz, e.my});
+        for (size_t p = 0; p < stick_points; ++p) {
+          const Vector3d r = CalcBodyToBaseCoordinates(km, s.q, stick[p].second.first,
+                                                       stick[p].second.second, p == 0);
+          row.insert(row.end(), {r.x(), r.z()});
+        }
+        trajectory_rows.push_back(row);
+        peak_lumbar = std::max(peak_lumbar, (s.q[c.lumbar1] + s.q[c.lumbar2]) * kDeg);
+        peak_l5s1 = std::min(peak_l5s1, l5s1Moment(evaluator, info.phase, s));
+        peak_knee = std::max(peak_knee, s.q[c.knee] * kDeg);
+        peak_hip = std::max(peak_hip, -s.q[c.hip] * kDeg);
+        if (std::fabs(s.tau[c.knee]) > std::fabs(peak_knee_torque))
+          peak_knee_torque = s.tau[c.knee];
+        if (lift.hasExo()) {
+          hip_motor_min = std::min(hip_motor_min, s.q[c.exo_hip_motor]);
+          hip_motor_max = std::max(hip_motor_max, s.q[c.exo_hip_motor]);
+          lumbar_motor_min = std::min(lumbar_motor_min, s.q[c.exo_lumbar_motor]);
+          lumbar_motor_max = std::max(lumbar_motor_max, s.q[c.exo_lumbar_motor]);
+          hip_motor_speed = std::max(hip_motor_speed, std::fabs(s.qdot[c.exo_hip_motor]) * kDeg);
+          const double th = kExoMotorPeakTorque * u[LiftMuscles::kMtgCount];
+          const double tl = kExoMotorPeakTorque * u[LiftMuscles::kMtgCount + 1];
+          if (std::fabs(th) > std::fabs(hip_motor_torque)) hip_motor_torque = th;
+          if (std::fabs(tl) > std::fabs(lumbar_motor_torque)) lumbar_motor_torque = tl;
+          for (int w = 0; w < 3; ++w) {
+            PlanarWrench& p = peak_interaction[static_cast<size_t>(w)];
+            const PlanarWrench& v = f.exo_interaction[static_cast<size_t>(w)];
+            if (std::fabs(v.fx) > std::fabs(p.fx)) p.fx = v.fx;
+            if (std::fabs(v.fz) > std::fabs(p.fz)) p.fz = v.fz;
+            if (std::fabs(v.my) > std::fabs(p.my)) p.my = v.my;
+          }
         }
       }
     }
     writeCsv(out.file("nodes.csv"), header, node_rows);
+    writeCsv(out.file("trajectory.csv"), trajectory_header, trajectory_rows);
     writeCsv(out.file("forces.csv"), force_header, force_rows);
     writeCsv(out.file("durations.csv"), {"h1", "h2", "h3"}, {t.durations});
 
@@ -244,11 +377,16 @@ int main(int argc, char** argv) {
           .add("motor_peak_torque_Nm", motor)
           .add("interaction", interaction);
     }
-    s.add("values_at", std::string("shooting nodes"));
-    if (plots) runPlotScript("study", out.file(""));
+    s.add("values_at", "trajectory.csv samples (" + std::to_string(kSamples) + " per interval)");
     writeTextFile(out.file("summary.json"), s.str() + "\n");
+    writeRecordedLift(data_dir, out.file("recorded.csv"));
+    if (plots)
+      runPlotScript("study", out.file(""),
+                    compare_with.empty() ? std::vector<std::string>{}
+                                         : std::vector<std::string>{compare_with});
     out.commit();
-    std::cout << "Wrote " << out_dir << "/summary.json, nodes.csv, forces.csv, durations.csv"
+    std::cout << "Wrote " << out_dir
+              << "/summary.json, trajectory.csv, nodes.csv, forces.csv, durations.csv"
               << (plots ? ", *.png" : "") << "\n";
     return r.converged ? 0 : 3;
   } catch (const std::exception& e) {

@@ -5,8 +5,11 @@
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace sinew {
 namespace ocp {
@@ -51,34 +54,36 @@ class IpoptAdapter : public Ipopt::TNLP {
     }
     return true;
   }
-  bool eval_f(Index n, const Number* x, bool new_x, Number& obj_value) override {
-    update(n, x, new_x);
-    obj_value = f_;
-    return std::isfinite(f_);
+  bool eval_f(Index n, const Number* x, bool, Number& obj_value) override {
+    const Values* v = values(n, x);
+    if (v == nullptr) return false;
+    obj_value = v->f;
+    return std::isfinite(v->f);
   }
-  bool eval_grad_f(Index n, const Number* x, bool new_x, Number* grad_f) override {
-    update(n, x, new_x);
+  bool eval_grad_f(Index n, const Number* x, bool, Number* grad_f) override {
+    if (!derivatives(n, x)) return false;
     for (Index i = 0; i < n; ++i)
       grad_f[i] = gradient_[i];
-    return true;
+    return gradient_.allFinite();
   }
-  bool eval_g(Index n, const Number* x, bool new_x, Index m, Number* g) override {
-    update(n, x, new_x);
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    const Values* v = values(n, x);
+    if (v == nullptr) return false;
     for (Index i = 0; i < m; ++i)
-      g[i] = g_[i];
-    return g_.allFinite();
+      g[i] = v->g[i];
+    return v->g.allFinite();
   }
-  bool eval_jac_g(Index n, const Number* x, bool new_x, Index, Index nele_jac, Index* iRow,
-                  Index* jCol, Number* values) override {
+  bool eval_jac_g(Index n, const Number* x, bool, Index, Index nele_jac, Index* iRow, Index* jCol,
+                  Number* values) override {
     if (values == nullptr) {
       for (Index k = 0; k < nele_jac; ++k)
         iRow[k] = rows_[k], jCol[k] = cols_[k];
       return true;
     }
-    update(n, x, new_x);
+    if (!derivatives(n, x)) return false;
     for (Index k = 0; k < nele_jac; ++k)
       values[k] = jacobian_[k];
-    return true;
+    return jacobian_.allFinite();
   }
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number inf_pr,
                              Number, Number, Number d_norm, Number, Number, Number, Index,
@@ -92,24 +97,18 @@ class IpoptAdapter : public Ipopt::TNLP {
     }
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
-                         const Number*, Index, const Number*, const Number*, Number,
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number* z_L,
+                         const Number* z_U, Index m, const Number*, const Number* lambda, Number,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     result_.x = Eigen::Map<const VectorNd>(x, n);
-    static const char* names[] = {"success",
-                                  "maximum iterations",
-                                  "stopped at tiny step",
-                                  "solved to acceptable level",
-                                  "local infeasibility",
-                                  "user requested stop",
-                                  "feasible point found",
-                                  "diverging iterates",
-                                  "restoration failure",
-                                  "error in step computation",
-                                  "maximum CPU time exceeded"};
-    const int code = static_cast<int>(status);
-    if (result_.message.empty())
-      result_.message = code >= 0 && code <= 10 ? names[code] : "internal error";
+    if (z_L != nullptr && z_U != nullptr && lambda != nullptr) {
+      result_.solver_bound_multipliers =
+          Eigen::Map<const VectorNd>(z_U, n) - Eigen::Map<const VectorNd>(z_L, n);
+      result_.solver_constraint_multipliers = Eigen::Map<const VectorNd>(lambda, m);
+    }
+    if (result_.message.empty()) result_.message = statusName(status);
+    if (!last_error_.empty() && status != Ipopt::SUCCESS)
+      result_.message += "; last failed evaluation: " + last_error_;
     if (status == Ipopt::MAXITER_EXCEEDED || status == Ipopt::CPUTIME_EXCEEDED)
       result_.interrupted = true;
   }
@@ -118,12 +117,72 @@ class IpoptAdapter : public Ipopt::TNLP {
   }
 
  private:
-  void update(Index n, const Number* x, bool new_x) {
-    if (!new_x && evaluated_) return;
-    current_ = Eigen::Map<const VectorNd>(x, n);
-    problem_.evaluate(current_, f_, gradient_, g_, jacobian_);
+  static const char* statusName(Ipopt::SolverReturn status) {
+    switch (status) {
+      case Ipopt::SUCCESS:
+        return "success";
+      case Ipopt::MAXITER_EXCEEDED:
+        return "maximum iterations";
+      case Ipopt::CPUTIME_EXCEEDED:
+        return "time limit";
+      case Ipopt::STOP_AT_TINY_STEP:
+        return "stopped at a tiny step";
+      case Ipopt::STOP_AT_ACCEPTABLE_POINT:
+        return "solved to an acceptable level";
+      case Ipopt::LOCAL_INFEASIBILITY:
+        return "converged to a locally infeasible point";
+      case Ipopt::USER_REQUESTED_STOP:
+        return "stopped by the user";
+      case Ipopt::DIVERGING_ITERATES:
+        return "diverging iterates";
+      case Ipopt::RESTORATION_FAILURE:
+        return "restoration phase failed";
+      case Ipopt::ERROR_IN_STEP_COMPUTATION:
+        return "error in the step computation";
+      case Ipopt::INVALID_NUMBER_DETECTED:
+        return "non-finite value in the problem functions";
+      case Ipopt::TOO_FEW_DEGREES_OF_FREEDOM:
+        return "too few degrees of freedom";
+      default:
+        return "Ipopt internal error";
+    }
+  }
+  static bool same(const VectorNd& cached, Index n, const Number* x) {
+    return cached.size() == n && std::equal(x, x + n, cached.data());
+  }
+  // One evaluation per point: values for trial points, values with
+  // derivatives where Ipopt asks for them. A failed evaluation (an integrator
+  // error at a wild trial point) returns false, so Ipopt shortens the step.
+  struct Values {
+    VectorNd x;
+    double f = 0.;
+    VectorNd g;
+    bool ok = false;
+  };
+  const Values* values(Index n, const Number* x) {
+    for (const Values* v : {&full_, &trial_})
+      if (same(v->x, n, x)) return v->ok ? v : nullptr;
+    trial_.x = Eigen::Map<const VectorNd>(x, n);
+    trial_.ok = guarded([&] { problem_.evaluateValues(trial_.x, trial_.f, trial_.g); });
+    return trial_.ok ? &trial_ : nullptr;
+  }
+  bool derivatives(Index n, const Number* x) {
+    if (same(full_.x, n, x)) return full_.ok;
+    full_.x = Eigen::Map<const VectorNd>(x, n);
+    full_.ok = guarded([&] { problem_.evaluate(full_.x, full_.f, gradient_, full_.g, jacobian_); });
+    return full_.ok;
+  }
+  template <typename Work>
+  bool guarded(Work&& work) {
     ++result_.evaluations;
-    evaluated_ = true;
+    try {
+      work();
+      return true;
+    } catch (const std::exception& e) {
+      last_error_ = e.what();
+      if (options_.ipopt_print_level > 0) std::fprintf(stderr, "evaluation failed: %s\n", e.what());
+      return false;
+    }
   }
 
   NlpProblem& problem_;
@@ -131,9 +190,9 @@ class IpoptAdapter : public Ipopt::TNLP {
   SolverResult& result_;
   VectorNd x_lower_, x_upper_, g_lower_, g_upper_;
   std::vector<int> rows_, cols_;
-  VectorNd current_, gradient_, g_, jacobian_;
-  double f_ = 0.;
-  bool evaluated_ = false;
+  Values full_, trial_;  // the last point with derivatives, the last trial point
+  VectorNd gradient_, jacobian_;
+  std::string last_error_;
   std::chrono::steady_clock::time_point start_;
 };
 

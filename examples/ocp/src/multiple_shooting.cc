@@ -17,6 +17,13 @@ using RigidBodyDynamics::Errors::RBDLSizeMismatchError;
 
 namespace {
 constexpr double kInfinity = 1e20;
+
+void keepInfiniteBoundsInfinite(VectorNd& lower, VectorNd& upper) {
+  for (Eigen::Index i = 0; i < lower.size(); ++i) {
+    if (lower[i] <= -1e-3 * kInfinity) lower[i] = -kInfinity;
+    if (upper[i] >= 1e-3 * kInfinity) upper[i] = kInfinity;
+  }
+}
 }  // namespace
 
 // ------------------------------------------------------------ ShootingSystem
@@ -234,6 +241,10 @@ void MultipleShootingProblem::bounds(VectorNd& x_lower, VectorNd& x_upper, Vecto
     g_lower.segment(r0, m) = lo.cwiseQuotient(scale);
     g_upper.segment(r0, m) = hi.cwiseQuotient(scale);
   }
+  // An infinite bound stays infinite: scaled by 100 it would become a finite
+  // 1e18 that the solvers honour (Ipopt then steps its slacks towards it).
+  keepInfiniteBoundsInfinite(x_lower, x_upper);
+  keepInfiniteBoundsInfinite(g_lower, g_upper);
 }
 
 void MultipleShootingProblem::jacobianStructure(std::vector<int>& rows,
@@ -243,7 +254,7 @@ void MultipleShootingProblem::jacobianStructure(std::vector<int>& rows,
 
 void MultipleShootingProblem::integrate(ShootingSystem& system, int phase, const VectorNd& s,
                                         const VectorNd& u0, const VectorNd& u1, double delta,
-                                        IntervalResult& out) const {
+                                        bool sensitivities, IntervalResult& out) const {
   const int nx = nx_, nu = nu_, ny = nx + 1, np = nx + 2 * nu + 1;
   // Pass 1: adaptive RKF45 in normalised time tau in [0, 1]; dy/dtau = delta (f, L).
   VectorNd y(ny);
@@ -256,11 +267,16 @@ void MultipleShootingProblem::integrate(ShootingSystem& system, int phase, const
     derivative.resize(ny);
     derivative << delta * xdot, delta * system.runningCost(phase, x, u);
   };
-  std::vector<double> grid;
-  Rkf45Options integrator = options_.integrator;
-  integrator.initial_step = std::min(integrator.initial_step, 0.1);
-  out.stats = integrateRkf45(rhs, 0., 1., y, integrator,
-                             [&](double tau, const VectorNd&) { grid.push_back(tau); });
+  std::vector<double>& grid = out.grid;
+  if (grid.empty()) {
+    Rkf45Options integrator = options_.integrator;
+    integrator.initial_step = std::min(integrator.initial_step, 0.1);
+    out.stats = integrateRkf45(rhs, 0., 1., y, integrator,
+                               [&](double tau, const VectorNd&) { grid.push_back(tau); });
+    out.end_state = y.head(nx);
+    out.cost = y[nx];
+  }
+  if (!sensitivities) return;
 
   // Pass 2: the same steps, with the sensitivities S = dy/dp, p = (s, u0, u1, delta),
   // differentiated through every stage (exact for the frozen step sequence).
@@ -317,44 +333,16 @@ void MultipleShootingProblem::evaluate(const VectorNd& z, double& f, VectorNd& g
   }
   const ShootingTrajectory t = decode(z);
   const int intervals = intervalCount();
-  std::vector<IntervalResult> results(static_cast<size_t>(intervals));
-  // Intervals are independent: integrate them on the threads, one system each.
-  std::vector<std::string> errors(systems_.size());
-  const auto work = [&](size_t thread) {
-    try {
-      for (int k = static_cast<int>(thread); k < intervals;
-           k += static_cast<int>(systems_.size())) {
-        const int p = phaseOfInterval(k);
-        integrate(*systems_[thread], p, t.states[static_cast<size_t>(k)],
-                  t.controls[static_cast<size_t>(k)], t.controls[static_cast<size_t>(k) + 1],
-                  t.durations[static_cast<size_t>(p)] / phases_[static_cast<size_t>(p)].intervals,
-                  results[static_cast<size_t>(k)]);
-      }
-    } catch (const std::exception& e) {
-      errors[thread] = e.what();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (size_t i = 1; i < systems_.size(); ++i)
-    pool.emplace_back(work, i);
-  work(0);
-  for (std::thread& th : pool)
-    th.join();
-  for (const std::string& e : errors)
-    if (!e.empty()) throw IntegrationError("multiple shooting: " + e, 0.);
-
+  std::vector<IntervalResult> results;
+  integrateAll(z, t, true, results);
   f = 0.;
   gradient = VectorNd::Zero(variable_count_);
   g.resize(constraint_count_);
   jacobian.resize(static_cast<Eigen::Index>(jac_rows_.size()));
-  last_stats_ = Rkf45Statistics();
   Eigen::Index entry = 0;
   const double cost_scale = options_.cost_scale;
   for (int k = 0; k < intervals; ++k) {
     const IntervalResult& r = results[static_cast<size_t>(k)];
-    last_stats_.accepted_steps += r.stats.accepted_steps;
-    last_stats_.rejected_steps += r.stats.rejected_steps;
-    last_stats_.rhs_evaluations += r.stats.rhs_evaluations;
     const int p = phaseOfInterval(k), h = duration_index_[static_cast<size_t>(p)];
     const double ddelta_dh = 1. / phases_[static_cast<size_t>(p)].intervals;
     const MatrixNd& S = r.sensitivity;
@@ -382,6 +370,7 @@ void MultipleShootingProblem::evaluate(const VectorNd& z, double& f, VectorNd& g
   }
   // Node constraints and their derivatives by central differences (cheap
   // next to the intervals; they may depend on time through the durations).
+  nodeConstraintValues(t, g);
   ShootingSystem& system = *systems_[0];
   for (int k = 0; k < node_count_; ++k) {
     const int r0 = node_rows_[static_cast<size_t>(k)];
@@ -390,14 +379,7 @@ void MultipleShootingProblem::evaluate(const VectorNd& z, double& f, VectorNd& g
     const NodeInfo info = nodeInfo(k, t.durations);
     const VectorNd scale = system.nodeConstraintScale(info);
     VectorNd x = t.states[static_cast<size_t>(k)], u = t.controls[static_cast<size_t>(k)];
-    VectorNd c, plus, minus;
-    system.nodeConstraints(info, x, u, c);
-    if (c.size() != m) {
-      std::ostringstream msg;
-      msg << "node " << k << ": nodeConstraints returned " << c.size() << " rows, expected " << m;
-      throw RBDLSizeMismatchError(msg.str());
-    }
-    g.segment(r0, m) = c.cwiseQuotient(scale);
+    VectorNd plus, minus;
     MatrixNd D(m, nx_ + nu_ + static_cast<int>(phases_.size()));
     for (int j = 0; j < nx_ + nu_; ++j) {
       double& v = j < nx_ ? x[j] : u[j - nx_];
@@ -425,6 +407,98 @@ void MultipleShootingProblem::evaluate(const VectorNd& z, double& f, VectorNd& g
           jacobian[entry++] = D(i, nx_ + nu_ + static_cast<int>(p)) / scale[i];
     }
   }
+}
+
+void MultipleShootingProblem::integrateAll(const VectorNd& z, const ShootingTrajectory& t,
+                                           bool sensitivities,
+                                           std::vector<IntervalResult>& results) {
+  const int intervals = intervalCount();
+  results.assign(static_cast<size_t>(intervals), IntervalResult());
+  const bool reuse = grid_point_.size() == z.size() && grid_point_ == z &&
+                     grids_.size() == static_cast<size_t>(intervals);
+  if (reuse)
+    for (int k = 0; k < intervals; ++k)
+      results[static_cast<size_t>(k)].grid = grids_[static_cast<size_t>(k)];
+  // Intervals are independent: integrate them on the threads, one system each.
+  std::vector<std::string> errors(systems_.size());
+  const auto work = [&](size_t thread) {
+    int k = static_cast<int>(thread);
+    try {
+      for (; k < intervals; k += static_cast<int>(systems_.size())) {
+        const int p = phaseOfInterval(k);
+        integrate(*systems_[thread], p, t.states[static_cast<size_t>(k)],
+                  t.controls[static_cast<size_t>(k)], t.controls[static_cast<size_t>(k) + 1],
+                  t.durations[static_cast<size_t>(p)] / phases_[static_cast<size_t>(p)].intervals,
+                  sensitivities, results[static_cast<size_t>(k)]);
+      }
+    } catch (const std::exception& e) {
+      std::ostringstream msg;
+      msg << "phase '" << phases_[static_cast<size_t>(phaseOfInterval(k))].name << "', interval "
+          << k << ": " << e.what();
+      errors[thread] = msg.str();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (size_t i = 1; i < systems_.size(); ++i)
+    pool.emplace_back(work, i);
+  work(0);
+  for (std::thread& th : pool)
+    th.join();
+  for (const std::string& e : errors)
+    if (!e.empty()) throw IntegrationError("multiple shooting: " + e, 0.);
+  if (!reuse) {
+    grid_point_ = z;
+    grids_.clear();
+    for (const IntervalResult& r : results)
+      grids_.push_back(r.grid);
+  }
+  last_stats_ = Rkf45Statistics();
+  for (const IntervalResult& r : results) {
+    last_stats_.accepted_steps +=
+        reuse ? static_cast<long>(r.grid.size()) - 1 : r.stats.accepted_steps;
+    last_stats_.rejected_steps += r.stats.rejected_steps;
+    last_stats_.rhs_evaluations += r.stats.rhs_evaluations;
+  }
+}
+
+void MultipleShootingProblem::nodeConstraintValues(const ShootingTrajectory& t, VectorNd& g) {
+  ShootingSystem& system = *systems_[0];
+  VectorNd c;
+  for (int k = 0; k < node_count_; ++k) {
+    const int r0 = node_rows_[static_cast<size_t>(k)];
+    const int m = node_rows_[static_cast<size_t>(k) + 1] - r0;
+    if (m == 0) continue;
+    const NodeInfo info = nodeInfo(k, t.durations);
+    system.nodeConstraints(info, t.states[static_cast<size_t>(k)],
+                           t.controls[static_cast<size_t>(k)], c);
+    if (c.size() != m) {
+      std::ostringstream msg;
+      msg << "node " << k << ": nodeConstraints returned " << c.size() << " rows, expected " << m;
+      throw RBDLSizeMismatchError(msg.str());
+    }
+    g.segment(r0, m) = c.cwiseQuotient(system.nodeConstraintScale(info));
+  }
+}
+
+void MultipleShootingProblem::evaluateValues(const VectorNd& z, double& f, VectorNd& g) {
+  if (z.size() != variable_count_) {
+    std::ostringstream msg;
+    msg << "MultipleShootingProblem::evaluateValues: expected " << variable_count_
+        << " variables, got " << z.size();
+    throw RBDLSizeMismatchError(msg.str());
+  }
+  const ShootingTrajectory t = decode(z);
+  std::vector<IntervalResult> results;
+  integrateAll(z, t, false, results);
+  f = 0.;
+  g.resize(constraint_count_);
+  for (int k = 0; k < intervalCount(); ++k) {
+    const IntervalResult& r = results[static_cast<size_t>(k)];
+    f += r.cost / options_.cost_scale;
+    const VectorNd& next = t.states[static_cast<size_t>(k) + 1];
+    g.segment(k * nx_, nx_) = (next - r.end_state).cwiseQuotient(state_scale_);
+  }
+  nodeConstraintValues(t, g);
 }
 
 std::vector<std::pair<double, VectorNd>> MultipleShootingProblem::integrateInterval(

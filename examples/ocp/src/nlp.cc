@@ -7,9 +7,16 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <limits>
+#include <sstream>
 
 namespace sinew {
 namespace ocp {
+
+void NlpProblem::evaluateValues(const VectorNd& x, double& f, VectorNd& g) {
+  VectorNd gradient, jacobian;
+  evaluate(x, f, gradient, g, jacobian);
+}
 
 namespace {
 volatile std::sig_atomic_t interrupt_flag = 0;
@@ -99,6 +106,40 @@ double kktResidual(NlpProblem& problem, const VectorNd& x, VectorNd& lambda) {
   return residual / std::max(1., e.gradient.cwiseAbs().maxCoeff());
 }
 
+double kktResidual(NlpProblem& problem, const VectorNd& x, const VectorNd& lambda,
+                   const VectorNd& z) {
+  const int n = problem.variableCount(), m = problem.constraintCount();
+  if (x.size() != n || lambda.size() != m || z.size() != n) {
+    std::ostringstream msg;
+    msg << "kktResidual: expected x and z of size " << n << " and lambda of size " << m << ", got "
+        << x.size() << ", " << z.size() << " and " << lambda.size();
+    throw RigidBodyDynamics::Errors::RBDLSizeMismatchError(msg.str());
+  }
+  VectorNd xl, xu, gl, gu;
+  problem.bounds(xl, xu, gl, gu);
+  const Evaluation e = evaluateAt(problem, x);
+  std::vector<int> rows, cols;
+  problem.jacobianStructure(rows, cols);
+  VectorNd stationarity = e.gradient + z;
+  for (size_t k = 0; k < rows.size(); ++k)
+    stationarity[cols[k]] += e.jacobian[static_cast<Eigen::Index>(k)] * lambda[rows[k]];
+  const auto distance = [](double v, double lo, double hi) {
+    double d = std::numeric_limits<double>::infinity();
+    if (lo > -1e19) d = std::min(d, std::fabs(v - lo));
+    if (hi < 1e19) d = std::min(d, std::fabs(hi - v));
+    return std::isfinite(d) ? d : 0.;
+  };
+  double complementarity = 0.;
+  for (int r = 0; r < m; ++r)
+    if (gl[r] != gu[r])
+      complementarity =
+          std::max(complementarity, std::fabs(lambda[r]) * distance(e.g[r], gl[r], gu[r]));
+  for (int i = 0; i < n; ++i)
+    complementarity = std::max(complementarity, std::fabs(z[i]) * distance(x[i], xl[i], xu[i]));
+  return std::max(stationarity.cwiseAbs().maxCoeff(), complementarity) /
+         std::max(1., e.gradient.cwiseAbs().maxCoeff());
+}
+
 SolverResult solve(const std::string& solver, NlpProblem& problem, const SolverOptions& options) {
   if (solver == "ipopt") return solveWithIpopt(problem, options);
   if (solver == "slsqp") return solveWithSlsqp(problem, options);
@@ -112,6 +153,16 @@ void finishResult(NlpProblem& problem, const SolverOptions& options, SolverResul
   result.objective = e.f;
   result.max_constraint_violation = constraintViolation(problem, result.x);
   result.kkt_residual = kktResidual(problem, result.x, result.constraint_multipliers);
+  // The back end's multipliers are a second certificate; the better one counts.
+  if (result.solver_constraint_multipliers.size() == problem.constraintCount() &&
+      result.solver_bound_multipliers.size() == problem.variableCount()) {
+    const double with_solver = kktResidual(problem, result.x, result.solver_constraint_multipliers,
+                                           result.solver_bound_multipliers);
+    if (with_solver < result.kkt_residual) {
+      result.kkt_residual = with_solver;
+      result.constraint_multipliers = result.solver_constraint_multipliers;
+    }
+  }
   result.converged = result.max_constraint_violation <= options.constraint_tolerance &&
                      result.kkt_residual <= options.tolerance && !result.interrupted;
 }

@@ -69,6 +69,7 @@ struct ConstraintRows {
   int grip_x = -1, grip_z = -1, proximal_x = -1;
   int hand_weld = -1;  ///< first of 3 rows (x, z, pitch) of the box -> hand weld
   std::array<int, 3> exo_weld = {-1, -1, -1};  ///< first rows of the pelvis, thigh, trunk welds
+  int lumbar_coupling = -1;  ///< the row qdot_L1 - qdot_L2 = 0, when it is part of the set
 };
 
 /// A bound constraint set of one phase with its row map.
@@ -124,8 +125,12 @@ class LiftModel {
   /// hand on the ground at the handle (2), hand-box weld (3), exo welds (all).
   /// exo_baumgarte enables Baumgarte stabilisation on the exo welds with the
   /// given time constant (s) (§4.3, optional).
+  /// With `lumbar_coupling` the set has one more row, last: the velocity-level
+  /// coupling qdot_L1 - qdot_L2 = 0 of §7.3 (a), which then holds between the
+  /// nodes too (its multiplier is an equal and opposite pair of lumbar torques, N m).
   PhaseConstraints constraints(Phase phase, bool exo_baumgarte = false,
-                               double baumgarte_time_constant = 1.0) const;
+                               double baumgarte_time_constant = 1.0,
+                               bool lumbar_coupling = false) const;
 
   /// The constraint forces (§6.3, §4.5) from the multipliers `lambda` of the
   /// phase's set (after a constrained forward dynamics). `q` is needed for the

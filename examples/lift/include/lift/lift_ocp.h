@@ -18,12 +18,32 @@
 namespace sinew {
 namespace lift {
 
+/// Choices of the transcription that the paper leaves open or that the
+/// authors' code made differently (lift-model.md §7.3, §10).
+struct LiftFormulation {
+  /// The lumbar coupling qdot_L1 = qdot_L2 as a row of every phase's
+  /// constraint set, so that it holds between the nodes as well (the paper's
+  /// "the two lumbar joints move together"). It removes the stiffest mode of
+  /// the dynamics (the two lumbar joints against each other, eigenvalue about
+  /// -2400 1/s), which otherwise bounds the RKF45 step. The node rows
+  /// qdot_L1 = qdot_L2 are then implied and left out (independence rule); in
+  /// their place every node requires the coupling's torque pair to be zero, so
+  /// the node dynamics are exactly the spec's. false: the authors' code, the
+  /// coupling as a node constraint only.
+  bool lumbar_coupling_in_dynamics = true;
+  /// §10 items 1-2: start with only the phase-1 constraint velocities zero
+  /// (feet, box, exo consistency) instead of all velocities; end with pelvis
+  /// and box velocities zero instead of the nine joint velocities.
+  bool authors_boundary_conditions = false;
+};
+
 /// Grid and tolerances of the study.
 struct LiftOcpSettings {
   Case which = Case::HumanOnly;
   std::array<int, 3> intervals = {15, 12, 15};  ///< shooting intervals per phase (§7.2)
   double tolerance = 1e-8;                      ///< RKF45 absolute and relative tolerance (§7.5)
   int threads = 2;
+  LiftFormulation formulation;
 };
 
 /// Everything the OCP evaluates at one node: accelerations, multipliers and
@@ -36,16 +56,19 @@ struct LiftNodeState {
 /// The continuous problem for the multiple-shooting transcription.
 class LiftShootingSystem : public ocp::ShootingSystem {
  public:
-  LiftShootingSystem(Case which, const std::array<int, 3>& intervals);
+  LiftShootingSystem(Case which, const std::array<int, 3>& intervals,
+                     LiftFormulation formulation = LiftFormulation());
   LiftShootingSystem(const LiftShootingSystem& other);
   std::unique_ptr<ocp::ShootingSystem> clone() const override;
 
   int stateSize() const override { return 2 * static_cast<int>(lift_.dofCount()); }
   int controlSize() const override;
   void dynamics(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot) override;
-  /// B exactly (qddot is linear in tau: the KKT inverse times the MTGs'
-  /// d tau / d activation and the motors' peak torque); A by forward
-  /// differences of the constrained dynamics (relative step 1e-7).
+  /// Differentiates the KKT conditions at the solved (qddot, lambda):
+  /// KKT [d qddot; -d lambda] = d tau - dR with R = [H qddot + C - G^T lambda;
+  /// G qddot - gamma]. d tau (MTGs, damping, motors) is exact; dR/d(q, qdot)
+  /// comes from forward differences of R (relative step 1e-7), which needs no
+  /// factorisation and no MTG evaluation. B is exact.
   void dynamicsJacobian(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot,
                         MatrixNd& A, MatrixNd& B) override;
   double runningCost(int phase, const VectorNd& x, const VectorNd& u) override;
@@ -63,7 +86,18 @@ class LiftShootingSystem : public ocp::ShootingSystem {
 
   /// Constrained dynamics of a phase (0-based) at (x, u), with forces.
   LiftNodeState evaluateNode(int phase, const VectorNd& x, const VectorNd& u);
+  /// evaluateNode without the forces (q, qdot, qddot, tau, lambda).
+  LiftNodeState accelerations(int phase, const VectorNd& x, const VectorNd& u);
+  /// Generalised forces of the controls (eq. 6 plus the exo motors) with
+  /// their derivatives; `dtau_du` (dof_count x controls), if given, receives
+  /// d tau / d u.
+  JointTorqueDerivatives actuation(const VectorNd& q, const VectorNd& qdot, const VectorNd& u,
+                                   MatrixNd* dtau_du) const;
   const LiftModel& model() const { return lift_; }
+  /// The constraint set and row map of a phase (0-based).
+  const PhaseConstraints& phaseConstraints(int phase) const {
+    return phases_.at(static_cast<size_t>(phase));
+  }
   const LiftMuscles& muscles() const { return muscles_; }
 
  private:
@@ -72,10 +106,12 @@ class LiftShootingSystem : public ocp::ShootingSystem {
   };
   /// The rows of §7.3 at a node; values only when `state` is given.
   void collectRows(const ocp::NodeInfo& node, LiftNodeState* state, std::vector<Row>& rows) const;
+  void buildPhases();
 
   LiftModel lift_;
   LiftMuscles muscles_;
   std::array<int, 3> intervals_;
+  LiftFormulation formulation_;
   std::vector<PhaseConstraints> phases_;  // bound to lift_'s model
   VectorNd start_pose_;
 };
@@ -84,8 +120,11 @@ class LiftShootingSystem : public ocp::ShootingSystem {
 /// events (start 0 s, touch 1.50 s, off-ground 2.22 s, end 3.90 s) mapped onto
 /// the nodes with the guessed durations (phase 3 compressed by 0.8), exo from
 /// the pelvis, hip and lumbar angles, velocities 0, activations 0.1, motors 0.
+/// With `static_activations` the activations at each node are instead those
+/// of the node pose's static inverse dynamics (staticEquilibrium, clipped to
+/// [0, 1]), so that the guess holds its poses rather than collapsing.
 ocp::ShootingTrajectory liftInitialGuess(const ocp::MultipleShootingProblem& problem,
-                                         const LiftModel& lift);
+                                         const LiftModel& lift, bool static_activations = false);
 
 /// The phases of §7.2 with the settings' interval counts.
 std::vector<ocp::PhaseSpec> liftPhases(const LiftOcpSettings& settings);

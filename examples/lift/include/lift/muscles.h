@@ -24,6 +24,17 @@ struct JointMtg {
   RigidBodyDynamics::Addons::Muscle::Millard2016TorqueMuscle muscle;
 };
 
+/// The net joint torques of eq. 6 with their partial derivatives. Each joint
+/// torque depends only on its own coordinate's angle and velocity and on its
+/// two MTGs' activations, so the derivatives are diagonal (stored as vectors).
+struct JointTorqueDerivatives {
+  VectorNd tau;         ///< N m (dof_count), as LiftMuscles::netJointTorques
+  VectorNd dtau_dq;     ///< d tau_i / d q_i, N m/rad (dof_count)
+  VectorNd dtau_dqdot;  ///< d tau_i / d qdot_i, N m s/rad (dof_count), damping included
+  /// d tau_c / d a_k, N m (18), c the coordinate of MTG k.
+  VectorNd dtau_dactivation;
+};
+
 /// The 18 MTGs in the order (extensor, flexor) of hip, knee, ankle, lumbar 1,
 /// lumbar 2, neck, shoulder, elbow, wrist (the wrist's "extensor" slot is the
 /// ulnar deviator), with the damping coefficient of each of the nine joints.
@@ -51,6 +62,11 @@ class LiftMuscles {
   /// outside are evaluated as given; the OCP bounds them).
   VectorNd netJointTorques(const VectorNd& q, const VectorNd& qdot,
                            const VectorNd& activations) const;
+
+  /// netJointTorques with its exact partial derivatives (the MTGs' analytic
+  /// TorqueMuscleInfo slopes), same arguments and errors.
+  JointTorqueDerivatives netJointTorqueDerivatives(const VectorNd& q, const VectorNd& qdot,
+                                                   const VectorNd& activations) const;
 
   /// The activations (18) that produce the given net joint torques (size
   /// dof_count, only the nine joints are read) at (q, qdot): per joint, the

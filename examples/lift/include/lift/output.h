@@ -60,9 +60,10 @@ class JsonObject {
 double parseNumber(const std::string& option, const char* text);
 
 /// Runs the plotting script (examples/lift/tools/plot_lift.py) with Debian's
-/// /usr/bin/python3: `plot_lift.py <kind> <folder>`. Returns false (with a
+/// /usr/bin/python3: `plot_lift.py <kind> <folder> [extra...]`. Returns false (with a
 /// message on stderr) when python3 or matplotlib is missing or the script fails.
-bool runPlotScript(const std::string& kind, const std::string& folder);
+bool runPlotScript(const std::string& kind, const std::string& folder,
+                   const std::vector<std::string>& extra = {});
 
 }  // namespace lift
 }  // namespace sinew

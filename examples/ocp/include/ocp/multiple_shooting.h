@@ -115,8 +115,11 @@ class MultipleShootingProblem : public NlpProblem {
   void jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const override;
   void evaluate(const VectorNd& z, double& f, VectorNd& gradient, VectorNd& g,
                 VectorNd& jacobian) override;
+  /// The integrations without sensitivities; their step sequences are kept,
+  /// so that a following evaluate() at the same point reuses them.
+  void evaluateValues(const VectorNd& z, double& f, VectorNd& g) override;
 
-  /// Integrator statistics of the last evaluate(), summed over intervals.
+  /// Integrator statistics of the last evaluation, summed over intervals.
   const Rkf45Statistics& lastIntegration() const { return last_stats_; }
 
  private:
@@ -125,9 +128,18 @@ class MultipleShootingProblem : public NlpProblem {
     double cost;
     MatrixNd sensitivity;  ///< (nx + 1) x (nx + 2 nu + 1): d(x_end, cost)/d(s_k, u_k, u_k+1, delta)
     Rkf45Statistics stats;
+    std::vector<double> grid;  ///< accepted step points in normalised time [0, 1]
   };
+  /// Integrates interval k (adaptive pass, unless out.grid is already set)
+  /// and, with `sensitivities`, differentiates the frozen step sequence.
   void integrate(ShootingSystem& system, int phase, const VectorNd& s, const VectorNd& u0,
-                 const VectorNd& u1, double delta, IntervalResult& out) const;
+                 const VectorNd& u1, double delta, bool sensitivities, IntervalResult& out) const;
+  /// All intervals on the threads; reuses the step sequences of the last
+  /// evaluateValues() when z is the same point.
+  void integrateAll(const VectorNd& z, const ShootingTrajectory& t, bool sensitivities,
+                    std::vector<IntervalResult>& results);
+  /// Node constraint values (scaled), rows node_rows_[0] onwards of g.
+  void nodeConstraintValues(const ShootingTrajectory& t, VectorNd& g);
   int phaseOfInterval(int k) const { return interval_phase_[static_cast<size_t>(k)]; }
   int stateIndex(int node) const { return node * nx_; }
   int controlIndex(int node) const { return node_count_ * nx_ + node * nu_; }
@@ -142,6 +154,8 @@ class MultipleShootingProblem : public NlpProblem {
   VectorNd initial_point_;
   std::vector<int> jac_rows_, jac_cols_;
   Rkf45Statistics last_stats_;
+  VectorNd grid_point_;                     // z of the kept step sequences
+  std::vector<std::vector<double>> grids_;  // per interval
 };
 
 }  // namespace ocp

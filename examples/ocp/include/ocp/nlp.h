@@ -34,6 +34,9 @@ class NlpProblem {
   /// order of jacobianStructure) at x: one call evaluates everything.
   virtual void evaluate(const VectorNd& x, double& f, VectorNd& gradient, VectorNd& g,
                         VectorNd& jacobian) = 0;
+  /// Objective and constraints only (for line-search trial points); the
+  /// default calls evaluate and drops the derivatives.
+  virtual void evaluateValues(const VectorNd& x, double& f, VectorNd& g);
 };
 
 /// What the solver reports after every iteration.
@@ -65,8 +68,11 @@ struct SolverResult {
   VectorNd x;  ///< final (or best feasible) iterate
   double objective = 0.;
   double max_constraint_violation = 0.;
-  double kkt_residual = 0.;         ///< least-squares-multiplier stationarity residual
-  VectorNd constraint_multipliers;  ///< least-squares multipliers at x
+  double kkt_residual = 0.;         ///< first-order residual at x, re-checked (see kktResidual)
+  VectorNd constraint_multipliers;  ///< the multipliers of that check
+  /// The back end's own multipliers, when it reports them (Ipopt): rows and
+  /// bounds (z = z_upper - z_lower), in the convention grad f + J^T lambda + z = 0.
+  VectorNd solver_constraint_multipliers, solver_bound_multipliers;
 };
 
 /// Solves with Ipopt (MUMPS, limited-memory Hessian).
@@ -84,6 +90,14 @@ double constraintViolation(NlpProblem& problem, const VectorNd& x);
 /// - z, with z only on variables at (within 1e-8 of) a bound and lambda only
 /// on active inequality rows, relative to max(1, |grad f|). Writes lambda.
 double kktResidual(NlpProblem& problem, const VectorNd& x, VectorNd& lambda);
+
+/// The first-order residual at x with given multipliers (lambda for the rows,
+/// z for the bounds): the larger of the stationarity |grad f + J^T lambda + z|
+/// and the complementarity |lambda_i| dist_i (dist_i the distance of an
+/// inequality row or a variable to its nearer finite bound), relative to
+/// max(1, |grad f|), all inf-norms, evaluated by us at x.
+double kktResidual(NlpProblem& problem, const VectorNd& x, const VectorNd& lambda,
+                   const VectorNd& z);
 
 /// Set by the SIGINT handler the solvers install while they run.
 bool interruptRequested();

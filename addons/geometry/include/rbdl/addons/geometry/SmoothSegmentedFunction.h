@@ -53,6 +53,9 @@ class RBDL_ADDON_DLLAPI SmoothSegmentedFunction : public Function_<double> {
   double calcInverseValue(double y, double xGuess) const;
   /// d^order f / dx^order, order 0 to 6.
   double calcDerivative(double x, int order) const;
+  /// y(x) and dy/dx together, locating x on its section once (half the cost
+  /// of calcValue plus calcDerivative(x, 1)); the same errors as calcValue.
+  void calcValueAndDerivative(double x, double& value, double& slope) const;
 
   /// The curve's name.
   std::string getName() const;
