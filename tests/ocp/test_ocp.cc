@@ -9,6 +9,7 @@
 #include <rbdl/rbdl_errors.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace sinew::ocp;
@@ -180,6 +181,96 @@ TEST(NlpSolvers, FreeDurationsOfTwoPhases) {
     EXPECT_NEAR(t.durations[0], T / 2., 1e-4) << solver;
     EXPECT_NEAR(r.objective, 12. / (T * T * T) + T, 1e-6) << solver;
   }
+}
+
+TEST(MultipleShooting, ValuesOnlyEvaluationEqualsTheFullOne) {
+  MultipleShootingProblem ocp(Pendulum(), {{"one", 3, 0.8, 0.5, 1.5}, {"two", 2, 0.6, 0.6, 0.6}});
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  VectorNd z = ocp.initialPoint();
+  for (Eigen::Index i = 0; i < z.size() - 1; ++i)
+    z[i] = unit(rng);
+  double f_values, f_full;
+  VectorNd g_values, g_full, gradient, jacobian;
+  ocp.evaluateValues(z, f_values, g_values);
+  ocp.evaluate(z, f_full, gradient, g_full, jacobian);  // reuses the step sequence
+  EXPECT_NEAR(f_values, f_full, 1e-12 * (1. + std::fabs(f_full)));
+  EXPECT_LT((g_values - g_full).cwiseAbs().maxCoeff(), 1e-12);
+  z[0] += 1e-3;  // a new point: a new step sequence
+  ocp.evaluate(z, f_full, gradient, g_full, jacobian);
+  ocp.evaluateValues(z, f_values, g_values);
+  EXPECT_LT((g_values - g_full).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// A row bound of 1e20 ("none") scaled by 1/100 must not become a finite 1e18.
+TEST(MultipleShooting, InfiniteBoundsStayInfiniteWhenScaled) {
+  class OneSided : public DoubleIntegrator {
+   public:
+    OneSided() : DoubleIntegrator(0.) {}
+    std::unique_ptr<ShootingSystem> clone() const override {
+      return std::make_unique<OneSided>(*this);
+    }
+    int nodeConstraintCount(const NodeInfo&) const override { return 1; }
+    void nodeConstraints(const NodeInfo&, const VectorNd& x, const VectorNd&,
+                         VectorNd& c) override {
+      c = VectorNd::Constant(1, x[0]);
+    }
+    void nodeConstraintBounds(const NodeInfo&, VectorNd& lower, VectorNd& upper) const override {
+      lower = VectorNd::Constant(1, -1e20), upper = VectorNd::Constant(1, 1e20);
+    }
+    VectorNd nodeConstraintScale(const NodeInfo&) const override {
+      return VectorNd::Constant(1, 100.);
+    }
+  };
+  MultipleShootingProblem ocp(OneSided(), {{"move", 2, 1.0, 1.0, 1.0}});
+  VectorNd xl, xu, gl, gu;
+  ocp.bounds(xl, xu, gl, gu);
+  EXPECT_EQ(gu.tail(3).minCoeff(), 1e20);
+  EXPECT_EQ(gl.tail(3).maxCoeff(), -1e20);
+}
+
+// Dynamics that fail beyond |p| > 2: the error names the phase and interval.
+TEST(MultipleShooting, IntegrationFailuresNameThePhaseAndInterval) {
+  class Exploding : public DoubleIntegrator {
+   public:
+    Exploding() : DoubleIntegrator(0.) {}
+    std::unique_ptr<ShootingSystem> clone() const override {
+      return std::make_unique<Exploding>(*this);
+    }
+    void dynamics(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot) override {
+      DoubleIntegrator::dynamics(phase, x, u, xdot);
+      if (std::fabs(x[0]) > 2.) xdot[1] = std::numeric_limits<double>::quiet_NaN();
+    }
+  };
+  MultipleShootingProblem ocp(Exploding(),
+                              {{"first", 2, 1.0, 1.0, 1.0}, {"second", 2, 1.0, 1.0, 1.0}});
+  ShootingTrajectory t;
+  t.durations = {1., 1.};
+  for (int k = 0; k < ocp.nodeCount(); ++k) {
+    t.states.push_back((VectorNd(2) << (k == 3 ? 1.9 : 0.), (k == 3 ? 5. : 0.)).finished());
+    t.controls.push_back(VectorNd::Zero(1));
+  }
+  double f;
+  VectorNd g;
+  const std::string message = errorMessage([&] { ocp.evaluateValues(ocp.encode(t), f, g); });
+  EXPECT_NE(message.find("phase 'second', interval 3"), std::string::npos) << message;
+  EXPECT_NE(message.find("not finite"), std::string::npos) << message;
+}
+
+// The back end's multipliers certify the optimum: residual with Ipopt's lambda and z.
+TEST(NlpSolvers, IpoptMultipliersCertifyTheOptimum) {
+  MultipleShootingProblem ocp(DoubleIntegrator(0.), {{"move", 6, 1.0, 1.0, 1.0}});
+  const SolverResult r = solve("ipopt", ocp, SolverOptions());
+  ASSERT_EQ(r.solver_constraint_multipliers.size(), ocp.constraintCount());
+  ASSERT_EQ(r.solver_bound_multipliers.size(), ocp.variableCount());
+  EXPECT_LT(kktResidual(ocp, r.x, r.solver_constraint_multipliers, r.solver_bound_multipliers),
+            1e-5);  // the solve's tolerance
+  // Wrong multipliers are not a certificate.
+  EXPECT_GT(kktResidual(ocp, r.x, VectorNd::Zero(ocp.constraintCount()),
+                        VectorNd::Zero(ocp.variableCount())),
+            1e-3);
+  EXPECT_THROW(kktResidual(ocp, r.x, VectorNd::Zero(1), VectorNd::Zero(1)),
+               RigidBodyDynamics::Errors::RBDLSizeMismatchError);
 }
 
 TEST(NlpSolvers, BadInput) {

@@ -42,12 +42,18 @@ int usage(const std::string& message) {
   return 2;
 }
 
-/// Reads a solution written by a previous run (nodes.csv) as a warm start.
+/// Reads a solution written by a previous run (nodes.csv) as a warm start. A
+/// human-only solution also starts the exo case: the exo coordinates are
+/// assembled onto each node's pose (§4.3), exo velocities and motors start at 0.
 ocp::ShootingTrajectory readWarmStart(const std::string& dir,
-                                      const ocp::MultipleShootingProblem& problem, int nx, int nu) {
+                                      const ocp::MultipleShootingProblem& problem,
+                                      const LiftModel& lift, int nx, int nu) {
   const MatrixNd nodes = readNumericCsv(dir + "/nodes.csv", 0, 1);
   const MatrixNd durations = readNumericCsv(dir + "/durations.csv", 3, 1);
-  if (nodes.rows() != problem.nodeCount() || nodes.cols() != 3 + nx + nu) {
+  const int human_nx = 30, human_nu = LiftMuscles::kMtgCount;
+  const bool from_human = lift.hasExo() && nodes.rows() == problem.nodeCount() &&
+                          nodes.cols() == 3 + human_nx + human_nu;
+  if (nodes.rows() != problem.nodeCount() || (nodes.cols() != 3 + nx + nu && !from_human)) {
     std::ostringstream msg;
     msg << dir << "/nodes.csv: expected " << problem.nodeCount() << " rows of " << 3 + nx + nu
         << " columns (this grid and case), got " << nodes.rows() << " x " << nodes.cols();
@@ -55,8 +61,28 @@ ocp::ShootingTrajectory readWarmStart(const std::string& dir,
   }
   ocp::ShootingTrajectory t;
   for (Eigen::Index k = 0; k < nodes.rows(); ++k) {
-    t.states.push_back(nodes.row(k).segment(3, nx).transpose());
-    t.controls.push_back(nodes.row(k).segment(3 + nx, nu).transpose());
+    if (from_human) {
+      const int n = nx / 2;
+      VectorNd x = VectorNd::Zero(nx), u = VectorNd::Zero(nu);
+      const VectorNd q_human = nodes.row(k).segment(3, 15).transpose();
+      const VectorNd qdot_human = nodes.row(k).segment(18, 15).transpose();
+      if (k == 0) {
+        x.head(n) = lift.startPose();
+      } else {
+        try {
+          x.head(n) = lift.assembleExo(lift.fromHumanOnly(q_human));
+        } catch (const RigidBodyDynamics::Errors::RBDLError&) {
+          x.head(n) = lift.exoGuess(lift.fromHumanOnly(q_human));  // welds not closable
+        }
+      }
+      x.tail(n) = lift.fromHumanOnly(qdot_human);
+      u.head(human_nu) = nodes.row(k).segment(3 + human_nx, human_nu).transpose();
+      t.states.push_back(x);
+      t.controls.push_back(u);
+    } else {
+      t.states.push_back(nodes.row(k).segment(3, nx).transpose());
+      t.controls.push_back(nodes.row(k).segment(3 + nx, nu).transpose());
+    }
   }
   t.durations = {durations(0, 0), durations(0, 1), durations(0, 2)};
   return t;
@@ -100,7 +126,7 @@ int main(int argc, char** argv) {
   std::string data_dir = "../shared/data/stoop2";
   LiftOcpSettings settings;
   ocp::SolverOptions solver_options;
-  bool plots = true, quick = false, static_guess = false;
+  bool plots = true, quick = false, static_guess = false, tolerance_given = false;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
@@ -119,9 +145,10 @@ int main(int argc, char** argv) {
           settings.intervals[static_cast<size_t>(p)] =
               static_cast<int>(parseNumber(arg, item.c_str()));
         }
-      } else if (arg == "--tolerance" && has_value)
+      } else if (arg == "--tolerance" && has_value) {
         settings.tolerance = parseNumber(arg, argv[++i]);
-      else if (arg == "--max-iterations" && has_value)
+        tolerance_given = true;
+      } else if (arg == "--max-iterations" && has_value)
         solver_options.max_iterations = static_cast<int>(parseNumber(arg, argv[++i]));
       else if (arg == "--time-limit" && has_value)
         solver_options.max_seconds = parseNumber(arg, argv[++i]);
@@ -153,8 +180,11 @@ int main(int argc, char** argv) {
         return usage("unknown or incomplete argument '" + arg + "'");
     }
     settings.which = parseCase(case_name);
-    if (quick)
-      settings.intervals = {5, 4, 5}, settings.tolerance = std::max(settings.tolerance, 1e-5);
+    // --quick: RKF45 1e-6 instead of the paper's 1e-8 (unless --tolerance is
+    // given), on the paper's grid. Coarser grids (3/3/3, 5/4/5, 8/6/8) stalled at
+    // infeasible points from the naive guess; tolerances above 1e-6 make the NLP
+    // functions noisy through the adaptive step sequence and Ipopt stalls.
+    if (quick && !tolerance_given) settings.tolerance = 1e-6;
     if (out_dir.empty()) out_dir = std::string("lift-study-") + caseName(settings.which);
     if (compare_with.empty()) {
       // The other case's results next to ours, if a previous run left them.
@@ -174,7 +204,7 @@ int main(int argc, char** argv) {
     const int nx = system.stateSize(), nu = system.controlSize();
     problem.setInitialGuess(warm_start.empty()
                                 ? liftInitialGuess(problem, system.model(), static_guess)
-                                : readWarmStart(warm_start, problem, nx, nu));
+                                : readWarmStart(warm_start, problem, system.model(), nx, nu));
     StagedFolder out(out_dir);
     std::cout << "Lift study, case " << caseName(settings.which) << ", solver " << solver << ": "
               << settings.intervals[0] << "/" << settings.intervals[1] << "/"

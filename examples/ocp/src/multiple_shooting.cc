@@ -414,7 +414,9 @@ void MultipleShootingProblem::integrateAll(const VectorNd& z, const ShootingTraj
                                            std::vector<IntervalResult>& results) {
   const int intervals = intervalCount();
   results.assign(static_cast<size_t>(intervals), IntervalResult());
-  const bool reuse = grid_point_.size() == z.size() && grid_point_ == z &&
+  // The derivative pass at the point of the last values-only pass reuses its
+  // step sequences (and recomputes the values with them).
+  const bool reuse = sensitivities && grid_point_.size() == z.size() && grid_point_ == z &&
                      grids_.size() == static_cast<size_t>(intervals);
   if (reuse)
     for (int k = 0; k < intervals; ++k)

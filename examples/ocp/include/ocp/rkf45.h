@@ -139,7 +139,8 @@ Rkf45Statistics integrateRkf45(Rhs&& rhs, double t0, double t1, Vector& x,
     for (Eigen::Index i = 0; i < n; ++i) {
       const double scale = options.absolute_tolerance +
                            options.relative_tolerance * std::max(fabs(x[i]), fabs(x_new[i]));
-      error_norm = std::max(error_norm, fabs(error[i]) / scale);
+      const double ratio = fabs(error[i]) / scale;
+      if (!(ratio <= error_norm)) error_norm = ratio;  // a NaN propagates and rejects the step
     }
     // Standard step-size controller with safety factor 0.9, growth in [0.2, 5].
     const double factor =
