@@ -44,13 +44,21 @@ if(BUILD_TESTING)
            COMMAND lift-study --quick --solver simplex --no-plots --out ${_out}/bad-solver)
   set_tests_properties(lift_study_bad_solver PROPERTIES
     PASS_REGULAR_EXPRESSION "unknown solver 'simplex': expected 'ipopt' or 'slsqp'")
-  # The coarse grid from the naive guess (at most 300 s), then a schema check of
-  # summary.json. Convergence by the re-check (violation <= 1e-6, KKT residual <= 1e-5) is
-  # reported but not yet required: Ipopt's L-BFGS stalls near 1e-5 on this grid (issue 8).
+  # lift-study --quick from the naive guess, then a schema check of summary.json. The Release
+  # build also requires convergence by the re-check (violation <= 1e-6, KKT residual <= 1e-5;
+  # 178 iterations, 183 s on a quiet machine); the sanitizer build, several times slower, runs
+  # 240 s of it and checks the schema only.
+  if(SINEW_SANITIZE)
+    set(_study_limit 240)
+    set(_study_check "")
+  else()
+    set(_study_limit 900)
+    set(_study_check "--require-converged")
+  endif()
   add_test(NAME lift_study_quick
-           COMMAND sh -c "'$<TARGET_FILE:lift-study>' --quick --time-limit 300 --no-plots --data '${_stoop2}' --out '${_out}/quick' || true; /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/lift/check_study_summary.py' '${_out}/quick'")
+           COMMAND sh -c "'$<TARGET_FILE:lift-study>' --quick --time-limit ${_study_limit} --no-plots --data '${_stoop2}' --out '${_out}/quick' || true; /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/lift/check_study_summary.py' '${_out}/quick' ${_study_check}")
   set_tests_properties(lift_study_quick PROPERTIES
-    PASS_REGULAR_EXPRESSION "schema ok" TIMEOUT 900)
+    PASS_REGULAR_EXPRESSION "schema ok" TIMEOUT 1200 PROCESSORS 2)
   add_test(NAME lift_study_bad_case COMMAND lift-study --case robot --out ${_out}/bad-case)
   set_tests_properties(lift_study_bad_case PROPERTIES
     PASS_REGULAR_EXPRESSION "unknown case 'robot'")

@@ -209,6 +209,10 @@ SolverResult solveWithIpopt(NlpProblem& problem, const SolverOptions& options) {
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
+  // Ipopt's own test is on the scaled problem and accepts an unscaled dual
+  // infeasibility up to 1 by default; ask for the tolerance our re-check applies.
+  app->Options()->SetNumericValue("dual_inf_tol", options.tolerance);
+  app->Options()->SetNumericValue("compl_inf_tol", options.tolerance);
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
   app->Options()->SetNumericValue("max_cpu_time", options.max_seconds);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
