@@ -104,27 +104,6 @@ int LiftShootingSystem::controlSize() const {
   return LiftMuscles::kMtgCount + (lift_.hasExo() ? 2 : 0);
 }
 
-JointTorqueDerivatives LiftShootingSystem::actuation(const VectorNd& q, const VectorNd& qdot,
-                                                     const VectorNd& u, MatrixNd* dtau_du) const {
-  JointTorqueDerivatives d =
-      muscles_.netJointTorqueDerivatives(q, qdot, u.head(LiftMuscles::kMtgCount));
-  const int motors[2] = {lift_.hasExo() ? lift_.coordinates().exo_hip_motor : -1,
-                         lift_.hasExo() ? lift_.coordinates().exo_lumbar_motor : -1};
-  if (lift_.hasExo())
-    for (int k = 0; k < 2; ++k)
-      d.tau[motors[k]] += kExoMotorPeakTorque * u[LiftMuscles::kMtgCount + k];
-  if (dtau_du != nullptr) {
-    *dtau_du = MatrixNd::Zero(q.size(), controlSize());
-    const auto& mtgs = muscles_.mtgs();
-    for (int k = 0; k < LiftMuscles::kMtgCount; ++k)
-      (*dtau_du)(mtgs[static_cast<size_t>(k)].coordinate, k) = d.dtau_dactivation[k];
-    if (lift_.hasExo())
-      for (int k = 0; k < 2; ++k)
-        (*dtau_du)(motors[k], LiftMuscles::kMtgCount + k) = kExoMotorPeakTorque;
-  }
-  return d;
-}
-
 LiftNodeState LiftShootingSystem::evaluateNode(int phase, const VectorNd& x, const VectorNd& u) {
   LiftNodeState s = accelerations(phase, x, u);
   s.forces = lift_.forces(phases_[static_cast<size_t>(phase)], s.q, s.lambda);
@@ -135,7 +114,7 @@ LiftNodeState LiftShootingSystem::accelerations(int phase, const VectorNd& x, co
   const int n = static_cast<int>(lift_.dofCount());
   LiftNodeState s;
   s.q = x.head(n), s.qdot = x.tail(n);
-  s.tau = actuation(s.q, s.qdot, u, nullptr).tau;
+  s.tau = controlTorques(lift_, muscles_, s.q, s.qdot, u).tau;
   PhaseConstraints& pc = phases_[static_cast<size_t>(phase)];
   s.qddot.resize(n);
   ForwardDynamicsConstraintsDirect(lift_.mutableModel(), s.q, s.qdot, s.tau, pc.set, s.qddot);
@@ -157,7 +136,7 @@ void LiftShootingSystem::dynamicsJacobian(int phase, const VectorNd& x, const Ve
   const int m = static_cast<int>(cs.size());
   const VectorNd q = x.head(n), qdot = x.tail(n);
   MatrixNd dtau_du;
-  const JointTorqueDerivatives act = actuation(q, qdot, u, &dtau_du);
+  const JointTorqueDerivatives act = controlTorques(lift_, muscles_, q, qdot, u, &dtau_du);
   VectorNd qddot(n);
   ForwardDynamicsConstraintsDirect(model, q, qdot, act.tau, cs, qddot);
   const VectorNd lambda = cs.force;

@@ -47,6 +47,25 @@ VectorNd ControlSchedule::at(double t) const {
   return (1. - w) * values_[k - 1] + w * values_[k];
 }
 
+JointTorqueDerivatives controlTorques(const LiftModel& lift, const LiftMuscles& muscles,
+                                      const VectorNd& q, const VectorNd& qdot, const VectorNd& u,
+                                      MatrixNd* dtau_du) {
+  JointTorqueDerivatives d =
+      muscles.netJointTorqueDerivatives(q, qdot, u.head(LiftMuscles::kMtgCount));
+  const int motor_count = lift.hasExo() ? 2 : 0;
+  const int motors[2] = {lift.coordinates().exo_hip_motor, lift.coordinates().exo_lumbar_motor};
+  for (int k = 0; k < motor_count; ++k)
+    d.tau[motors[k]] += kExoMotorPeakTorque * u[LiftMuscles::kMtgCount + k];
+  if (dtau_du != nullptr) {
+    *dtau_du = MatrixNd::Zero(q.size(), LiftMuscles::kMtgCount + motor_count);
+    for (int k = 0; k < LiftMuscles::kMtgCount; ++k)
+      (*dtau_du)(muscles.mtgs()[static_cast<size_t>(k)].coordinate, k) = d.dtau_dactivation[k];
+    for (int k = 0; k < motor_count; ++k)
+      (*dtau_du)(motors[k], LiftMuscles::kMtgCount + k) = kExoMotorPeakTorque;
+  }
+  return d;
+}
+
 namespace {
 
 /// The simulated system: its own model copy (RBDL's functions take Model&)
@@ -67,13 +86,7 @@ class ConstrainedSystem {
 
   /// Joint torques of the controls: eq. 6 for the human, motors for the exo.
   VectorNd torques(const VectorNd& q, const VectorNd& qdot, const VectorNd& u) const {
-    VectorNd tau = muscles_.netJointTorques(q, qdot, u.head(LiftMuscles::kMtgCount));
-    if (lift_.hasExo()) {
-      tau[lift_.coordinates().exo_hip_motor] += kExoMotorPeakTorque * u[LiftMuscles::kMtgCount];
-      tau[lift_.coordinates().exo_lumbar_motor] +=
-          kExoMotorPeakTorque * u[LiftMuscles::kMtgCount + 1];
-    }
-    return tau;
+    return controlTorques(lift_, muscles_, q, qdot, u).tau;
   }
 
   /// qdd and lambda of the constrained dynamics.

@@ -88,6 +88,17 @@ ocp::ShootingTrajectory readWarmStart(const std::string& dir,
   return t;
 }
 
+/// Appends tau, then the force columns of forces.csv and trajectory.csv
+/// (heel_x ... weld_my, then normal, shear, moment of each exo interface).
+void appendTorquesAndForces(const LiftNodeState& s, std::vector<double>& row) {
+  row.insert(row.end(), s.tau.data(), s.tau.data() + s.tau.size());
+  const PhaseForces& f = s.forces;
+  row.insert(row.end(), {f.heel.fx, f.heel.fz, f.toe_z, f.grip.fx, f.grip.fz, f.proximal_x,
+                         f.hand_weld.fx, f.hand_weld.fz, f.hand_weld.my});
+  for (const PlanarWrench& w : f.exo_interaction)
+    row.insert(row.end(), {w.fx, w.fz, w.my});
+}
+
 /// Net moment across L5/S1 (N m): the lumbar-1 joint torque plus, when the
 /// lumbar coupling is a row of the dynamics, its torque pair (zero at nodes).
 double l5s1Moment(const LiftShootingSystem& system, int phase, const LiftNodeState& s) {
@@ -270,12 +281,7 @@ int main(int argc, char** argv) {
       row.insert(row.end(), u.data(), u.data() + nu);
       node_rows.push_back(row);
       std::vector<double> frow = {info.time};
-      frow.insert(frow.end(), s.tau.data(), s.tau.data() + s.tau.size());
-      const PhaseForces& f = s.forces;
-      frow.insert(frow.end(), {f.heel.fx, f.heel.fz, f.toe_z, f.grip.fx, f.grip.fz, f.proximal_x,
-                               f.hand_weld.fx, f.hand_weld.fz, f.hand_weld.my});
-      for (const PlanarWrench& w : f.exo_interaction)
-        frow.insert(frow.end(), {w.fx, w.fz, w.my});
+      appendTorquesAndForces(s, frow);
       force_rows.push_back(frow);
     }
 
@@ -328,11 +334,7 @@ int main(int argc, char** argv) {
                                    static_cast<double>(info.phase + 1)};
         row.insert(row.end(), x.data(), x.data() + nx);
         row.insert(row.end(), u.data(), u.data() + nu);
-        row.insert(row.end(), s.tau.data(), s.tau.data() + s.tau.size());
-        row.insert(row.end(), {f.heel.fx, f.heel.fz, f.toe_z, f.grip.fx, f.grip.fz, f.proximal_x,
-                               f.hand_weld.fx, f.hand_weld.fz, f.hand_weld.my});
-        for (const PlanarWrench& e : f.exo_interaction)
-          row.insert(row.end(), {e.fx, e.fz, e.my});
+        appendTorquesAndForces(s, row);
         for (size_t p = 0; p < stick_points; ++p) {
           const Vector3d r = CalcBodyToBaseCoordinates(km, s.q, stick[p].second.first,
                                                        stick[p].second.second, p == 0);

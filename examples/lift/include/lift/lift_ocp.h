@@ -88,11 +88,6 @@ class LiftShootingSystem : public ocp::ShootingSystem {
   LiftNodeState evaluateNode(int phase, const VectorNd& x, const VectorNd& u);
   /// evaluateNode without the forces (q, qdot, qddot, tau, lambda).
   LiftNodeState accelerations(int phase, const VectorNd& x, const VectorNd& u);
-  /// Generalised forces of the controls (eq. 6 plus the exo motors) with
-  /// their derivatives; `dtau_du` (dof_count x controls), if given, receives
-  /// d tau / d u.
-  JointTorqueDerivatives actuation(const VectorNd& q, const VectorNd& qdot, const VectorNd& u,
-                                   MatrixNd* dtau_du) const;
   const LiftModel& model() const { return lift_; }
   /// The constraint set and row map of a phase (0-based).
   const PhaseConstraints& phaseConstraints(int phase) const {

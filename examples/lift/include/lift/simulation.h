@@ -18,6 +18,14 @@ namespace lift {
 /// Peak motor torque of the exoskeleton, N m (§4.4: a third of 200 N m).
 constexpr double kExoMotorPeakTorque = 200. / 3.;
 
+/// Generalised forces of the controls u (18 activations, then for the exo
+/// case the hip and lumbar motor commands): eq. 6 plus u * kExoMotorPeakTorque
+/// on the motor coordinates, N m, with the derivatives of eq. 6. `dtau_du`
+/// (dof_count x controls), if given, receives d tau / d u.
+JointTorqueDerivatives controlTorques(const LiftModel& lift, const LiftMuscles& muscles,
+                                      const VectorNd& q, const VectorNd& qdot, const VectorNd& u,
+                                      RigidBodyDynamics::Math::MatrixNd* dtau_du = nullptr);
+
 /// Controls over time: 18 activations, then for the exo case 2 motor
 /// commands in [-1, 1] (hip, lumbar). Linear between samples, held outside.
 class ControlSchedule {
