@@ -11,6 +11,7 @@ add_library(sinew_core
   src/algorithms_double.cc
   src/Kinematics.cc
   src/Dynamics.cc
+  src/Derivatives.cc
   src/rbdl_utils.cc
   src/Constraint.cc
   src/Constraint_Contact.cc

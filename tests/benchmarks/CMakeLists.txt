@@ -13,6 +13,11 @@ if(SINEW_BUILD_ADDON_MUSCLE)
   target_link_libraries(sinew-bench-muscle PRIVATE Sinew::muscle benchmark::benchmark)
   sinew_target_warnings(sinew-bench-muscle)
 endif()
+if(TARGET sinew_lift)
+  add_executable(sinew-bench-lift bench_lift.cc)
+  target_link_libraries(sinew-bench-lift PRIVATE sinew_lift benchmark::benchmark)
+  sinew_target_warnings(sinew-bench-lift)
+endif()
 
 # Instruction counts under callgrind (tests/benchmarks/callgrind-counts, see the README's
 # performance section). ctest runs the script on one model with few calls so that it keeps
@@ -29,7 +34,8 @@ if(SINEW_BUILD_ADDON_URDFREADER AND SINEW_VALGRIND_INCLUDE_DIR)
     add_test(NAME callgrind_counts
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/callgrind-counts
         --driver $<TARGET_FILE:sinew-callgrind-driver> --valgrind ${SINEW_VALGRIND}
-        --models-dir ${_sinew_models} --models panda --algorithms ABA,RNEA,CRBA,CRBA-rbdl
+        --models-dir ${_sinew_models} --models panda
+        --algorithms ABA,RNEA,CRBA,CRBA-rbdl,RNEADerivatives,ABADerivatives
         --calls 20)
     set_tests_properties(callgrind_counts PROPERTIES LABELS "benchmark;callgrind" TIMEOUT 120
       PASS_REGULAR_EXPRESSION "\\| panda \\(7\\) \\| CRBA-rbdl \\| [0-9.]+k \\|")

@@ -1,4 +1,5 @@
-// Core benchmarks: ABA, RNEA, CRBA, NonlinearEffects and the point Jacobian
+// Core benchmarks: ABA, RNEA, CRBA, NonlinearEffects, the point Jacobian and
+// the analytic derivatives of RNEA and ABA (rbdl/Derivatives.h)
 // on generated chains and trees of 3 to 63 DoF and on the planar 12-DoF
 // human, each over 1000 seeded random states; then the cost of the argument
 // checks as a ratio against unchecked ABA measured in the same run, and the
@@ -19,6 +20,7 @@
 #include <stdexcept>
 
 #include "planar_human12.h"
+#include "random_states.h"
 
 #ifdef SINEW_BENCH_URDF
 #include <rbdl/addons/urdfreader/urdfreader.h>
@@ -73,29 +75,14 @@ struct Fixture {
   Data data;
   std::vector<VectorNd> q, qd, tau;
   VectorNd out;
-  MatrixNd H, G;
+  MatrixNd H, G, d_dq, d_dqd, d_dtau;
   unsigned int tip;
   explicit Fixture(Model m) : model(std::move(m)), data(model) {
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<double> u(-1., 1.);
+    sinew_bench::RandomStates states = sinew_bench::randomStates(model);
+    q = std::move(states.q), qd = std::move(states.qd), tau = std::move(states.tau);
     const unsigned int n = model.qdot_size;
-    for (int k = 0; k < 1000; ++k) {
-      VectorNd a(model.q_size), b(n), c(n);
-      for (unsigned int i = 0; i < model.q_size; ++i)
-        a[i] = u(rng);
-      for (unsigned int i = 0; i < n; ++i)
-        b[i] = u(rng), c[i] = u(rng);
-      for (unsigned int i = 1; i < model.mJoints.size(); ++i)
-        if (model.mJoints[i].mJointType == JointTypeSpherical) {
-          const Vector4d quat(u(rng), u(rng), u(rng), u(rng));
-          model.SetQuaternion(i, Quaternion(Vector4d(quat.normalized())), a);
-        }
-      q.push_back(a);
-      qd.push_back(b);
-      tau.push_back(c);
-    }
     out = VectorNd::Zero(n);
-    H = MatrixNd::Zero(n, n);
+    H = d_dq = d_dqd = d_dtau = MatrixNd::Zero(n, n);
     G = MatrixNd::Zero(3, n);
     tip = static_cast<unsigned int>(model.mBodies.size()) - 1;
   }
@@ -119,7 +106,16 @@ Fixture& fixture(const std::string& name) {
   return *(fixtures[name] = std::make_unique<Fixture>(std::move(model)));
 }
 
-enum Algorithm { kABA, kRNEA, kCRBA, kNLE, kJacobian, kABAModelState };
+enum Algorithm {
+  kABA,
+  kRNEA,
+  kCRBA,
+  kNLE,
+  kJacobian,
+  kABAModelState,
+  kRNEADerivatives,
+  kABADerivatives
+};
 
 void run(benchmark::State& state, const std::string& model_name, Algorithm algorithm) {
   Fixture& f = fixture(model_name);
@@ -146,7 +142,15 @@ void run(benchmark::State& state, const std::string& model_name, Algorithm algor
       case kABAModelState:
         ForwardDynamics(f.model, f.q[i], f.qd[i], f.tau[i], f.out);
         break;
+      case kRNEADerivatives:
+        InverseDynamicsDerivatives(model, f.data, f.q[i], f.qd[i], f.tau[i], f.d_dq, f.d_dqd);
+        break;
+      case kABADerivatives:
+        ForwardDynamicsDerivatives(model, f.data, f.q[i], f.qd[i], f.tau[i], f.out, f.d_dq, f.d_dqd,
+                                   f.d_dtau);
+        break;
     }
+    benchmark::DoNotOptimize(f.d_dq.data());
     benchmark::DoNotOptimize(f.out.data());
     benchmark::DoNotOptimize(f.H.data());
     benchmark::ClobberMemory();
@@ -171,7 +175,9 @@ void registerAll() {
                                                           {"CRBA", kCRBA},
                                                           {"NonlinearEffects", kNLE},
                                                           {"PointJacobian", kJacobian},
-                                                          {"ABA_RBDLModelState", kABAModelState}};
+                                                          {"ABA_RBDLModelState", kABAModelState},
+                                                          {"RNEADerivatives", kRNEADerivatives},
+                                                          {"ABADerivatives", kABADerivatives}};
   for (const auto& algorithm : algorithms)
     for (const std::string& name : names)
       benchmark::RegisterBenchmark(

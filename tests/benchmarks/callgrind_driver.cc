@@ -4,18 +4,19 @@
 // exactly the instructions of the calls. tests/benchmarks/callgrind-counts
 // runs it for every model and algorithm.
 //   sinew-callgrind-driver <model.urdf> <algorithm> <calls> [--floating-base] [--lock-prismatic]
-// algorithm: ABA, RNEA, CRBA (Data form) or ABA-rbdl, RNEA-rbdl, CRBA-rbdl
-// (RBDL form, state inside the Model). --lock-prismatic turns every prismatic
-// joint into a fixed one (the panda's fingers, as in ../shared/README.md).
+// algorithm: ABA, RNEA, CRBA, RNEADerivatives, ABADerivatives (Data form) or
+// ABA-rbdl, RNEA-rbdl, CRBA-rbdl (RBDL form, state inside the Model). --lock-prismatic turns every
+// prismatic joint into a fixed one (the panda's fingers, as in ../shared/README.md).
 #include <rbdl/addons/urdfreader/urdfreader.h>
 #include <rbdl/rbdl.h>
 #include <valgrind/callgrind.h>
+
+#include "random_states.h"
 
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,11 +30,12 @@ int usage(const char* message) {
   std::cerr << "sinew-callgrind-driver: " << message << "\n"
             << "usage: sinew-callgrind-driver <model.urdf> <algorithm> <calls> [--floating-base] "
                "[--lock-prismatic]\n"
-               "  algorithm: ABA, RNEA, CRBA, ABA-rbdl, RNEA-rbdl or CRBA-rbdl\n";
+               "  algorithm: ABA, RNEA, CRBA, RNEADerivatives, ABADerivatives, ABA-rbdl, RNEA-rbdl "
+               "or CRBA-rbdl\n";
   return 2;
 }
 
-enum class Algorithm { kABA, kRNEA, kCRBA };
+enum class Algorithm { kABA, kRNEA, kCRBA, kRNEADerivatives, kABADerivatives };
 
 }  // namespace
 
@@ -68,6 +70,10 @@ int main(int argc, char** argv) {
     algorithm = Algorithm::kRNEA;
   else if (algorithm_name == "CRBA")
     algorithm = Algorithm::kCRBA;
+  else if (algorithm_name == "RNEADerivatives" && !rbdl_form)
+    algorithm = Algorithm::kRNEADerivatives;
+  else if (algorithm_name == "ABADerivatives" && !rbdl_form)
+    algorithm = Algorithm::kABADerivatives;
   else
     return usage(("unknown algorithm '" + std::string(argv[2]) + "'").c_str());
 
@@ -96,30 +102,13 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  // 1000 seeded random states, as tests/benchmarks/bench_core.cc.
   const unsigned int n = model.qdot_size;
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-1., 1.);
-  std::vector<VectorNd> q, qd, tau;
-  for (int k = 0; k < 1000; ++k) {
-    VectorNd a(model.q_size), b(n), c(n);
-    for (unsigned int i = 0; i < model.q_size; ++i)
-      a[i] = u(rng);
-    for (unsigned int i = 0; i < n; ++i)
-      b[i] = u(rng), c[i] = u(rng);
-    for (unsigned int i = 1; i < model.mJoints.size(); ++i)
-      if (model.mJoints[i].mJointType == JointTypeSpherical) {
-        const Vector4d quat(u(rng), u(rng), u(rng), u(rng));
-        model.SetQuaternion(i, Quaternion(Vector4d(quat.normalized())), a);
-      }
-    q.push_back(a);
-    qd.push_back(b);
-    tau.push_back(c);
-  }
+  const sinew_bench::RandomStates states = sinew_bench::randomStates(model);
+  const std::vector<VectorNd>&q = states.q, &qd = states.qd, &tau = states.tau;
 
   Data data(model);
   VectorNd out = VectorNd::Zero(n);
-  MatrixNd H = MatrixNd::Zero(n, n);
+  MatrixNd H = MatrixNd::Zero(n, n), d_dq = H, d_dqd = H, d_dtau = H;
   double checksum = 0.;
   auto call = [&](long k) {
     const size_t i = static_cast<size_t>(k) % q.size();
@@ -144,6 +133,14 @@ int main(int argc, char** argv) {
         else
           CompositeRigidBodyAlgorithm(model, data, q[i], H);
         checksum += H(0, 0);
+        break;
+      case Algorithm::kRNEADerivatives:
+        InverseDynamicsDerivatives(model, data, q[i], qd[i], tau[i], d_dq, d_dqd);
+        checksum += d_dq(n - 1, 0) + d_dqd(n - 1, 0);
+        break;
+      case Algorithm::kABADerivatives:
+        ForwardDynamicsDerivatives(model, data, q[i], qd[i], tau[i], out, d_dq, d_dqd, d_dtau);
+        checksum += d_dq(n - 1, 0) + d_dqd(n - 1, 0) + d_dtau(n - 1, 0);
         break;
     }
   };

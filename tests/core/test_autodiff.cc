@@ -1,43 +1,13 @@
 // The algorithms instantiated for Eigen::AutoDiffScalar: exact derivatives of
 // ABA, RNEA and CRBA, checked against central differences of the double build.
-#include <Eigen/Dense>
-#include <unsupported/Eigen/AutoDiff>
-
 #include <rbdl/tpl/DynamicsTpl.h>
 
+#include "autodiff_helpers.h"
 #include "test_helpers.h"
 
 using namespace sinew_test;
 
 namespace {
-
-typedef Eigen::AutoDiffScalar<Eigen::VectorXd> AD;
-typedef Eigen::Matrix<AD, Eigen::Dynamic, 1> VectorAD;
-
-/// x as AD variables number offset .. offset + size - 1 of n_vars.
-VectorAD seed(const VectorNd& x, int n_vars, int offset) {
-  VectorAD out(x.size());
-  for (int k = 0; k < x.size(); ++k)
-    out[k] = AD(x[k], n_vars, offset + k);
-  return out;
-}
-
-/// x as AD constants: zero derivative vectors of the full size, so every
-/// scalar in the computation carries coherent derivative sizes.
-VectorAD constant(const VectorNd& x, int n_vars) {
-  VectorAD out(x.size());
-  for (int k = 0; k < x.size(); ++k)
-    out[k] = AD(x[k], Eigen::VectorXd::Zero(n_vars));
-  return out;
-}
-
-/// Jacobian rows of an AD vector.
-MatrixNd jacobian(const VectorAD& y, int n_vars) {
-  MatrixNd J = MatrixNd::Zero(y.size(), n_vars);
-  for (int r = 0; r < y.size(); ++r)
-    if (y[r].derivatives().size() == n_vars) J.row(r) = y[r].derivatives().transpose();
-  return J;
-}
 
 Model derivativeTestModel(unsigned int seed_value) {
   TreeOptions options;

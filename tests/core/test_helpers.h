@@ -223,4 +223,19 @@ inline std::vector<std::pair<std::string, Model> > testModels() {
 
 }  // namespace sinew_test
 
+/// Expects `statement` to throw ErrorType whose message contains every `part`.
+#define EXPECT_ERROR(statement, ErrorType, ...)                                     \
+  do {                                                                              \
+    try {                                                                           \
+      statement;                                                                    \
+      ADD_FAILURE() << "no exception from " #statement;                             \
+    } catch (const ErrorType& e) {                                                  \
+      for (const std::string& part : std::vector<std::string>{__VA_ARGS__})         \
+        EXPECT_NE(std::string(e.what()).find(part), std::string::npos)              \
+            << "message '" << e.what() << "' lacks '" << part << "'";               \
+    } catch (const std::exception& e) {                                             \
+      ADD_FAILURE() << "wrong exception type from " #statement << ": " << e.what(); \
+    }                                                                               \
+  } while (0)
+
 #endif

@@ -4,6 +4,7 @@
 #include "lift/analysis.h"
 #include "lift/simulation.h"
 
+#include <rbdl/Derivatives.h>
 #include <rbdl/rbdl_errors.h>
 
 #include <Eigen/LU>
@@ -146,25 +147,47 @@ void LiftShootingSystem::dynamicsJacobian(int phase, const VectorNd& x, const Ve
 
   // With qddot and lambda frozen, the KKT conditions read R(q, qdot) = tau(q, qdot, u) with
   // R = [H qddot + C - G^T lambda; G qddot - gamma]; differentiating,
-  // KKT [d qddot; -d lambda] = d tau - dR. dR by forward differences of R (no
-  // factorisation, no MTGs), d tau exactly.
-  const auto residual = [&](const VectorNd& qq, const VectorNd& vv, VectorNd& r) {
-    CalcConstrainedSystemVariables(model, qq, vv, act.tau, cs);
+  // KKT [d qddot; -d lambda] = d tau - dR, d tau exactly. H qddot + C is RNEA: its
+  // derivatives are analytic (rbdl/Derivatives.h). The constraint terms G^T lambda (q
+  // only) and G qddot - gamma (gamma without Baumgarte terms in these phases, from the
+  // velocity-product accelerations) by forward differences.
+  MatrixNd rhs = MatrixNd::Zero(n + m, nx + nu);
+  {
+    MatrixNd dID_dq, dID_dqdot;
+    InverseDynamicsDerivatives(model, q, qdot, qddot, dID_dq, dID_dqdot);
+    rhs.topLeftCorner(n, n) = -dID_dq;
+    rhs.block(0, n, n, n) = -dID_dqdot;
+  }
+  const VectorNd zero = VectorNd::Zero(n);
+  const MatrixNd G0 = cs.G;
+  MatrixNd G;
+  VectorNd gamma(m);
+  // The constraint part of R: [-G^T lambda; G qddot - gamma].
+  const auto constraintResidual = [&](const VectorNd& qq, const VectorNd& vv, bool q_changed,
+                                      VectorNd& r) {
+    UpdateKinematicsCustom(model, &qq, &vv, &zero);
+    if (q_changed) CalcConstraintsJacobian(model, qq, cs, G, false);
+    const MatrixNd& GG = q_changed ? G : G0;
+    for (const auto& constraint : cs.constraints)
+      constraint->calcGamma(model, 0., qq, vv, GG, gamma, cs.cache, false);
     r.resize(n + m);
-    r.head(n) = cs.H * qddot + cs.C - cs.G.transpose() * lambda;
-    r.tail(m) = cs.G * qddot - cs.gamma;
+    r.head(n).noalias() = -GG.transpose() * lambda;
+    r.tail(m).noalias() = GG * qddot - gamma;
   };
   VectorNd r0, r;
-  residual(q, qdot, r0);
-  MatrixNd rhs = MatrixNd::Zero(n + m, nx + nu);
+  constraintResidual(q, qdot, false, r0);
   VectorNd qq = q, vv = qdot;
   for (int j = 0; j < nx; ++j) {
-    double& entry = j < n ? qq[j] : vv[j - n];
+    const bool position = j < n;
+    double& entry = position ? qq[j] : vv[j - n];
     const double original = entry, h = 1e-7 * std::max(1., std::fabs(original));
     entry = original + h;
-    residual(qq, vv, r);
+    constraintResidual(qq, vv, position, r);
     entry = original;
-    rhs.col(j) = (r0 - r) / h;
+    if (position)
+      rhs.col(j) += (r0 - r) / h;
+    else
+      rhs.col(j).tail(m) += (r0.tail(m) - r.tail(m)) / h;  // G^T lambda has no qdot
   }
   for (int i = 0; i < n; ++i)
     rhs(i, i) += act.dtau_dq[i], rhs(i, n + i) += act.dtau_dqdot[i];

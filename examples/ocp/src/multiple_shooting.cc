@@ -4,6 +4,7 @@
 
 #include <rbdl/rbdl_errors.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -12,10 +13,40 @@
 namespace sinew {
 namespace ocp {
 
+using RigidBodyDynamics::Errors::RBDLError;
 using RigidBodyDynamics::Errors::RBDLInvalidParameterError;
 using RigidBodyDynamics::Errors::RBDLSizeMismatchError;
 
 namespace {
+
+/// Runs work(thread, item) for items 0 .. count-1 on one thread per system,
+/// each taking the next free item (intervals differ in cost by their RKF45
+/// steps). Returns "describe(item): what()" of the first exception, or "".
+template <typename Work, typename Describe>
+std::string forEachItemOnThreads(size_t threads, int count, const Work& work,
+                                 const Describe& describe) {
+  std::atomic<int> next(0);
+  std::vector<std::string> errors(threads);
+  const auto run = [&](size_t thread) {
+    int item = -1;
+    try {
+      while ((item = next.fetch_add(1)) < count)
+        work(thread, item);
+    } catch (const std::exception& e) {
+      errors[thread] = describe(item) + ": " + e.what();
+      next = count;  // the others stop after their current item
+    }
+  };
+  std::vector<std::thread> pool;
+  for (size_t i = 1; i < threads; ++i)
+    pool.emplace_back(run, i);
+  run(0);
+  for (std::thread& th : pool)
+    th.join();
+  for (const std::string& e : errors)
+    if (!e.empty()) return e;
+  return std::string();
+}
 constexpr double kInfinity = 1e20;
 
 void keepInfiniteBoundsInfinite(VectorNd& lower, VectorNd& upper) {
@@ -303,9 +334,8 @@ void MultipleShootingProblem::integrate(ShootingSystem& system, int phase, const
       k[i] << delta * xdot, delta * L;
       // dk = delta [A; Lx^T] dx + delta [B; Lu^T] du + (f, L) ddelta.
       dK[i].resize(ny, np);
-      const MatrixNd dx = dY.topRows(nx);
-      dK[i].topRows(nx) = delta * (A * dx);
-      dK[i].row(nx) = delta * (Lx.transpose() * dx);
+      dK[i].topRows(nx).noalias() = delta * (A * dY.topRows(nx));
+      dK[i].row(nx).noalias() = delta * (Lx.transpose() * dY.topRows(nx));
       const MatrixNd Bu = delta * B;
       const VectorNd Lu_delta = delta * Lu;
       dK[i].block(0, nx, nx, nu) += (1. - tau_i) * Bu;
@@ -369,35 +399,46 @@ void MultipleShootingProblem::evaluate(const VectorNd& z, double& f, VectorNd& g
     }
   }
   // Node constraints and their derivatives by central differences (cheap
-  // next to the intervals; they may depend on time through the durations).
+  // next to the intervals; they may depend on time through the durations),
+  // node by node on the threads.
   nodeConstraintValues(t, g);
-  ShootingSystem& system = *systems_[0];
+  std::vector<MatrixNd> node_derivatives(static_cast<size_t>(node_count_));
+  const std::string error = forEachItemOnThreads(
+      systems_.size(), node_count_,
+      [&](size_t thread, int k) {
+        const int m = node_rows_[static_cast<size_t>(k) + 1] - node_rows_[static_cast<size_t>(k)];
+        if (m == 0) return;
+        ShootingSystem& system = *systems_[thread];
+        const NodeInfo info = nodeInfo(k, t.durations);
+        VectorNd x = t.states[static_cast<size_t>(k)], u = t.controls[static_cast<size_t>(k)];
+        VectorNd plus, minus;
+        MatrixNd& D = node_derivatives[static_cast<size_t>(k)];
+        D.resize(m, nx_ + nu_ + static_cast<int>(phases_.size()));
+        for (int j = 0; j < nx_ + nu_; ++j) {
+          double& v = j < nx_ ? x[j] : u[j - nx_];
+          const double original = v, step = 1e-6 * std::max(1., std::fabs(v));
+          v = original + step, system.nodeConstraints(info, x, u, plus);
+          v = original - step, system.nodeConstraints(info, x, u, minus);
+          v = original;
+          D.col(j) = (plus - minus) / (2. * step);
+        }
+        for (size_t p = 0; p < phases_.size(); ++p) {
+          if (duration_index_[p] < 0) continue;
+          std::vector<double> d = t.durations;
+          const double step = 1e-6 * std::max(1., d[p]);
+          d[p] = t.durations[p] + step, system.nodeConstraints(nodeInfo(k, d), x, u, plus);
+          d[p] = t.durations[p] - step, system.nodeConstraints(nodeInfo(k, d), x, u, minus);
+          D.col(nx_ + nu_ + static_cast<int>(p)) = (plus - minus) / (2. * step);
+        }
+      },
+      [](int k) { return "node " + std::to_string(k); });
+  if (!error.empty())
+    throw RBDLError("MultipleShootingProblem::evaluate: node constraints, " + error);
   for (int k = 0; k < node_count_; ++k) {
-    const int r0 = node_rows_[static_cast<size_t>(k)];
-    const int m = node_rows_[static_cast<size_t>(k) + 1] - r0;
-    if (m == 0) continue;
-    const NodeInfo info = nodeInfo(k, t.durations);
-    const VectorNd scale = system.nodeConstraintScale(info);
-    VectorNd x = t.states[static_cast<size_t>(k)], u = t.controls[static_cast<size_t>(k)];
-    VectorNd plus, minus;
-    MatrixNd D(m, nx_ + nu_ + static_cast<int>(phases_.size()));
-    for (int j = 0; j < nx_ + nu_; ++j) {
-      double& v = j < nx_ ? x[j] : u[j - nx_];
-      const double original = v, step = 1e-6 * std::max(1., std::fabs(v));
-      v = original + step, system.nodeConstraints(info, x, u, plus);
-      v = original - step, system.nodeConstraints(info, x, u, minus);
-      v = original;
-      D.col(j) = (plus - minus) / (2. * step);
-    }
-    for (size_t p = 0; p < phases_.size(); ++p) {
-      if (duration_index_[p] < 0) continue;
-      std::vector<double> d = t.durations;
-      const double step = 1e-6 * std::max(1., d[p]);
-      d[p] = t.durations[p] + step, system.nodeConstraints(nodeInfo(k, d), x, u, plus);
-      d[p] = t.durations[p] - step, system.nodeConstraints(nodeInfo(k, d), x, u, minus);
-      D.col(nx_ + nu_ + static_cast<int>(p)) = (plus - minus) / (2. * step);
-    }
-    for (int i = 0; i < m; ++i) {
+    const MatrixNd& D = node_derivatives[static_cast<size_t>(k)];
+    if (D.rows() == 0) continue;
+    const VectorNd scale = systems_[0]->nodeConstraintScale(nodeInfo(k, t.durations));
+    for (int i = 0; i < D.rows(); ++i) {
       for (int j = 0; j < nx_; ++j)
         jacobian[entry++] = D(i, j) * state_scale_[j] / scale[i];
       for (int j = 0; j < nu_; ++j)
@@ -422,32 +463,22 @@ void MultipleShootingProblem::integrateAll(const VectorNd& z, const ShootingTraj
     for (int k = 0; k < intervals; ++k)
       results[static_cast<size_t>(k)].grid = grids_[static_cast<size_t>(k)];
   // Intervals are independent: integrate them on the threads, one system each.
-  std::vector<std::string> errors(systems_.size());
-  const auto work = [&](size_t thread) {
-    int k = static_cast<int>(thread);
-    try {
-      for (; k < intervals; k += static_cast<int>(systems_.size())) {
+  const std::string error = forEachItemOnThreads(
+      systems_.size(), intervals,
+      [&](size_t thread, int k) {
         const int p = phaseOfInterval(k);
         integrate(*systems_[thread], p, t.states[static_cast<size_t>(k)],
                   t.controls[static_cast<size_t>(k)], t.controls[static_cast<size_t>(k) + 1],
                   t.durations[static_cast<size_t>(p)] / phases_[static_cast<size_t>(p)].intervals,
                   sensitivities, results[static_cast<size_t>(k)]);
-      }
-    } catch (const std::exception& e) {
-      std::ostringstream msg;
-      msg << "phase '" << phases_[static_cast<size_t>(phaseOfInterval(k))].name << "', interval "
-          << k << ": " << e.what();
-      errors[thread] = msg.str();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (size_t i = 1; i < systems_.size(); ++i)
-    pool.emplace_back(work, i);
-  work(0);
-  for (std::thread& th : pool)
-    th.join();
-  for (const std::string& e : errors)
-    if (!e.empty()) throw IntegrationError("multiple shooting: " + e, 0.);
+      },
+      [&](int k) {
+        std::ostringstream msg;
+        msg << "phase '" << phases_[static_cast<size_t>(phaseOfInterval(k))].name << "', interval "
+            << k;
+        return msg.str();
+      });
+  if (!error.empty()) throw IntegrationError("multiple shooting: " + error, 0.);
   if (!reuse) {
     grid_point_ = z;
     grids_.clear();

@@ -99,6 +99,33 @@ struct DataTpl {
   std::vector<SpatialVector> hc, hdotc;
   /// @var hdotc
   /// Rates of the composite momenta (RBDL's member; sized, not used by the algorithms).
+
+  /// Work arrays of InverseDynamicsDerivatives and ForwardDynamicsDerivatives
+  /// (rbdl/Derivatives.h), all in base coordinates; sized by resize(). The
+  /// formulas are at the top of src/Derivatives.cc.
+  struct DerivativeWork {
+    std::vector<SpatialVector> v;             ///< per body: spatial velocity
+    std::vector<SpatialVector> a;             ///< per body: acceleration, with the gravity offset
+    std::vector<SpatialVector> F;             ///< per body: inertial force of the subtree
+    std::vector<SpatialVector> F_ext;         ///< per body: external force of the subtree
+    std::vector<SpatialRigidBodyInertia> Ic;  ///< per body: inertia of the subtree
+    /// Per body: the 3x3 T of M = v x* I - I v x + (. x* I v) = [T 0; -2 p x 0],
+    /// summed over the subtree.
+    std::vector<Matrix3> Tc;
+    std::vector<Vector3> pc;  ///< per body: p (linear part of I v) summed over the subtree
+    Eigen::Matrix<T, 6, Eigen::Dynamic> S;        ///< per DoF: motion subspace column
+    Eigen::Matrix<T, 6, Eigen::Dynamic> w;        ///< per DoF: S x v_parent
+    Eigen::Matrix<T, 6, Eigen::Dynamic> c;        ///< per DoF: w x v_parent - S x a_parent
+    Eigen::Matrix<T, 6, Eigen::Dynamic> psi;      ///< per DoF: (v_parent + v) x S
+    Eigen::Matrix<T, 6, Eigen::Dynamic> alpha;    ///< per DoF: Mc^T S
+    Eigen::Matrix<T, 6, Eigen::Dynamic> beta;     ///< per DoF: Ic S
+    Eigen::Matrix<T, 6, Eigen::Dynamic> zeta;     ///< per DoF: S x* F - Mc w + Ic c
+    Eigen::Matrix<T, 6, Eigen::Dynamic> gamma;    ///< per DoF: Mc S + Ic psi
+    Eigen::Matrix<T, 6, Eigen::Dynamic> epsilon;  ///< per DoF: -S x* F_ext
+    /// Joint-space inertia, then its Cholesky factor (forward-dynamics derivatives).
+    Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> H;
+  };
+  DerivativeWork derivative_work;  ///< Work arrays of the analytic derivatives.
 };
 
 /// The Data of the double algorithms, as used with the thread-safe forms.

@@ -12,6 +12,7 @@
 #include "rbdl/Body.h"
 #include "rbdl/Model.h"
 #include "rbdl/Dynamics.h"
+#include "rbdl/Derivatives.h"
 #include "rbdl/Joint.h"
 #include "rbdl/Kinematics.h"
 #include "rbdl/Constraints.h"

@@ -35,6 +35,18 @@ void DataTpl<T>::resize(const Model& model) {
   Ic.assign(n, SpatialRigidBodyInertia());
   hc.assign(n, zero);
   hdotc.assign(n, zero);
+  derivative_work.v.assign(n, zero);
+  derivative_work.a.assign(n, zero);
+  derivative_work.F.assign(n, zero);
+  derivative_work.F_ext.assign(n, zero);
+  derivative_work.Ic.assign(n, SpatialRigidBodyInertia());
+  derivative_work.Tc.assign(n, Matrix3::Zero());
+  derivative_work.pc.assign(n, Vector3::Zero());
+  for (auto* columns : {&derivative_work.S, &derivative_work.w, &derivative_work.c,
+                        &derivative_work.psi, &derivative_work.alpha, &derivative_work.beta,
+                        &derivative_work.zeta, &derivative_work.gamma, &derivative_work.epsilon})
+    columns->setZero(6, model.qdot_size);
+  derivative_work.H.setZero(model.qdot_size, model.qdot_size);
   for (size_t i = 1; i < n; ++i) {
     const Joint& joint = model.mJoints[i];
     if (joint.mJointType == JointTypeCustom) continue;

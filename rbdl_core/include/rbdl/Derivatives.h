@@ -1,0 +1,65 @@
+/// @file
+/// Sinew addition (not in RBDL 3.3): analytic first derivatives of the
+/// recursive Newton-Euler algorithm (InverseDynamics) and of forward dynamics
+/// (ForwardDynamics), in the style of Carpentier and Mansard, "Analytical
+/// derivatives of rigid body dynamics algorithms" (RSS 2018).
+///
+/// Units: tau in N m or N per coordinate, q in rad or m, qdot in rad/s or m/s.
+/// For a spherical joint (quaternion in q) the columns "with respect to q" are
+/// with respect to the rotation increment about the child body's x, y, z axes
+/// (the tangent space, qdot_size columns), as Pinocchio's; every other joint
+/// has the ordinary partial derivatives. Supported joints: every joint with a
+/// constant motion subspace in the child frame (revolute, prismatic, 1-DoF,
+/// the emulated 2- to 6-DoF joints, spherical, TranslationXYZ, the floating
+/// base, helical joints whose translation is parallel to the rotation axis).
+/// Euler-angle joints, helical joints with another translation (RBDL turns it
+/// with the child frame) and custom joints raise RBDLMissingImplementationError.
+#ifndef RBDL_DERIVATIVES_H
+#define RBDL_DERIVATIVES_H
+
+#include <vector>
+
+#include "rbdl/rbdl_math.h"
+#include "rbdl/Model.h"
+
+namespace RigidBodyDynamics {
+
+/// Derivatives of Tau = InverseDynamics(Q, QDot, QDDot, f_ext) with respect to
+/// Q (dtau_dq) and QDot (dtau_dqdot), both qdot_size x qdot_size; f_ext (one
+/// spatial force per body, base coordinates at the base origin) is held
+/// constant in base coordinates. The derivative with respect to QDDot is the
+/// joint-space inertia H (CompositeRigidBodyAlgorithm). The outputs are
+/// resized if their size differs. Writes only into `data` and the outputs.
+/// Throws RBDLSizeMismatchError on wrong sizes, RBDLInvalidParameterError on a
+/// non-finite state and RBDLMissingImplementationError on an unsupported joint.
+RBDL_DLLAPI void InverseDynamicsDerivatives(
+    const Model& model, Data& data, const Math::VectorNd& Q, const Math::VectorNd& QDot,
+    const Math::VectorNd& QDDot, Math::MatrixNd& dtau_dq, Math::MatrixNd& dtau_dqdot,
+    const std::vector<Math::SpatialVector>* f_ext = nullptr);
+
+/// InverseDynamicsDerivatives on the Model's own state (RBDL style).
+RBDL_DLLAPI void InverseDynamicsDerivatives(
+    Model& model, const Math::VectorNd& Q, const Math::VectorNd& QDot, const Math::VectorNd& QDDot,
+    Math::MatrixNd& dtau_dq, Math::MatrixNd& dtau_dqdot,
+    const std::vector<Math::SpatialVector>* f_ext = nullptr);
+
+/// Forward dynamics QDDot = H^-1 (Tau - C + J^T f_ext) and its derivatives with
+/// respect to Q, QDot and Tau (each qdot_size x qdot_size): from the KKT of
+/// RNEA, dqddot/dx = -H^-1 dtau/dx at the solved QDDot, and dqddot/dtau = H^-1.
+/// QDDot is written too. Same frames, units, sizes and errors as
+/// InverseDynamicsDerivatives.
+RBDL_DLLAPI void ForwardDynamicsDerivatives(
+    const Model& model, Data& data, const Math::VectorNd& Q, const Math::VectorNd& QDot,
+    const Math::VectorNd& Tau, Math::VectorNd& QDDot, Math::MatrixNd& dqddot_dq,
+    Math::MatrixNd& dqddot_dqdot, Math::MatrixNd& dqddot_dtau,
+    const std::vector<Math::SpatialVector>* f_ext = nullptr);
+
+/// ForwardDynamicsDerivatives on the Model's own state (RBDL style).
+RBDL_DLLAPI void ForwardDynamicsDerivatives(
+    Model& model, const Math::VectorNd& Q, const Math::VectorNd& QDot, const Math::VectorNd& Tau,
+    Math::VectorNd& QDDot, Math::MatrixNd& dqddot_dq, Math::MatrixNd& dqddot_dqdot,
+    Math::MatrixNd& dqddot_dtau, const std::vector<Math::SpatialVector>* f_ext = nullptr);
+
+}  // namespace RigidBodyDynamics
+
+#endif

@@ -1,0 +1,286 @@
+// Analytic derivatives of RNEA and forward dynamics (see rbdl/Derivatives.h).
+//
+// Everything is expressed in base coordinates ("world"), where a change of q_j
+// moves the subtree of joint j by the screw S_j: a quantity attached to a body
+// k in that subtree changes as dS_k = S_j x S_k, dI_k = S_j x* I_k - I_k S_j x.
+// With the RNEA of Featherstone Table 5.1 in world form,
+//   v_k = v_lambda + S_k qdot_k,  a_k = a_lambda + S_k qddot_k + v_k x S_k qdot_k
+//   (a_0 = -gravity),  f_k = I_k a_k + v_k x* I_k v_k,  F_k = sum of f over the
+//   subtree of k,  tau_k = S_k^T F_k,
+// differentiating gives, for a body k in the subtree of the body b of DoF j,
+// with lambda the parent of b:
+//   d v_k / d q_j    = S_j x v_k - w_j,          w_j = S_j x v_lambda,
+//   d a_k / d q_j    = S_j x a_k + v_k x w_j + c_j,  c_j = -S_j x a_lambda + w_j x v_lambda,
+//   d f_k / d q_j    = S_j x* f_k - M_k w_j + I_k c_j,
+//   d f_k / d qdot_j = M_k S_j + I_k psi_j,      psi_j = (v_lambda + v_b) x S_j,
+// with M_k s = v_k x* I_k s - I_k (v_k x s) + s x* (I_k v_k). Summed over a
+// subtree these use only composites Ic and Mc. For a row DoF i of body b_i:
+//   b_j ancestor of or equal to b_i:  dtau_i/dq_j    = -alpha_i . w_j + beta_i . c_j
+//                                     dtau_i/dqdot_j =  alpha_i . S_j + beta_i . psi_j
+//       (alpha_i = Mc^T S_i, beta_i = Ic S_i of b_i; the terms dS_i^T F_i and
+//        S_i^T (S_j x* F_i) cancel),
+//       (with f_ext, constant in base coordinates, the cancellation leaves
+//        + epsilon_i . S_j in dtau_i/dq_j, epsilon_i = -S_i x* F_ext of b_i's subtree),
+//   b_i a strict ancestor of b_j:     dtau_i/dq_j    = S_i . zeta_j,
+//                                     zeta_j  = S_j x* F_b - Mc_b w_j + Ic_b c_j,
+//                                     dtau_i/dqdot_j = S_i . gamma_j,
+//                                     gamma_j = Mc_b S_j + Ic_b psi_j.
+// The pair loops touch only DoFs on one path and cost 12 multiply-adds each.
+#include "rbdl/Derivatives.h"
+
+#include <Eigen/Cholesky>
+#include <string>
+
+#include "rbdl/Dynamics.h"
+#include "rbdl/rbdl_errors.h"
+#include "rbdl/tpl/DynamicsTpl.h"
+
+namespace RigidBodyDynamics {
+
+using namespace Math;
+
+namespace {
+
+bool hasConstantMotionSubspace(const Joint& joint) {
+  switch (joint.mJointType) {
+    case JointTypeEulerZYX:
+    case JointTypeEulerXYZ:
+    case JointTypeEulerYXZ:
+    case JointTypeEulerZXY:
+    case JointTypeCustom:
+      return false;
+    case JointTypeHelical: {
+      // RBDL turns the translation axis with the child frame: constant only
+      // when it is parallel to the rotation axis (a screw) or zero.
+      const Vector3d rotation = joint.mJointAxes[0].head<3>();
+      const Vector3d translation = joint.mJointAxes[0].tail<3>();
+      return rotation.cross(translation).norm() <= 1e-12 * translation.norm();
+    }
+    default:
+      return true;
+  }
+}
+
+void checkSupportedJoints(const char* function, const Model& model) {
+  for (unsigned int i = 1; i < model.mBodies.size(); ++i) {
+    if (hasConstantMotionSubspace(model.mJoints[i])) continue;
+    std::string name = model.GetBodyName(i);
+    throw Errors::RBDLMissingImplementationError(
+        std::string(function) + ": body " + std::to_string(i) +
+        (name.empty() ? std::string() : " ('" + name + "')") + " has a " +
+        JointMap[model.mJoints[i].mJointType].name +
+        " joint whose motion subspace depends on q; analytic derivatives need joints with a "
+        "constant motion subspace (use the automatic-differentiation forms of "
+        "rbdl/tpl/DynamicsTpl.h instead)");
+  }
+}
+
+void resizeIfNeeded(MatrixNd& m, Eigen::Index n) {
+  if (m.rows() != n || m.cols() != n) m.resize(n, n);
+}
+
+/// World-form quantities of one body after the RNEA forward pass: v, a, the
+/// inertial force f (without f_ext), the world inertia I = [A hx; -hx m1] and M.
+/// With I v = [n; p], M = crf(v) I - I crm(v) + [-nx -px; -px 0] reduces to
+/// [T 0; -2 px 0] with T = wx A - A wx - (h v^T + v h^T) + 2 (v.h) 1 - nx
+/// (the top-right block is [w x h + m v - p]x = 0).
+void worldQuantities(const Model& model, Data& data, unsigned int i,
+                     const std::vector<SpatialVector>* f_ext) {
+  Data::DerivativeWork& w = data.derivative_work;
+  const SpatialTransform to_world = data.X_base[i].inverse();
+  w.v[i] = to_world.apply(data.v[i]);
+  w.a[i] = to_world.apply(data.a[i]);
+  // data.f = I a + v x* I v - X* f_ext (body coordinates); X^T X* = 1.
+  w.F[i] = data.X_base[i].applyTranspose(data.f[i]);
+  w.F_ext[i] = f_ext ? (*f_ext)[i] : SpatialVector::Zero();
+  w.F[i] += w.F_ext[i];
+  const SpatialRigidBodyInertia& I = w.Ic[i] = data.X_base[i].applyTranspose(model.I[i]);
+  const Vector3d omega = w.v[i].head<3>(), vel = w.v[i].tail<3>();
+  const SpatialVector momentum = I * w.v[i];
+  const Matrix3d A = I.inertia(), wx = VectorCrossMatrix(omega);
+  Matrix3d& T = w.Tc[i];
+  T.noalias() = wx * A;
+  T.noalias() -= A * wx;
+  T.noalias() -= I.h * vel.transpose() + vel * I.h.transpose();
+  T.diagonal().array() += 2. * vel.dot(I.h);
+  T -= VectorCrossMatrix(Vector3d(momentum.head<3>()));
+  w.pc[i] = momentum.tail<3>();
+}
+
+/// Mc s and Mc^T s of the composite M = [Tc 0; -2 pc x 0].
+SpatialVector applyM(const Data::DerivativeWork& w, unsigned int b, const SpatialVector& s) {
+  SpatialVector out;
+  out.head<3>() = w.Tc[b] * s.head<3>();
+  out.tail<3>() = -2. * w.pc[b].cross(Vector3d(s.head<3>()));
+  return out;
+}
+SpatialVector applyMTranspose(const Data::DerivativeWork& w, unsigned int b,
+                              const SpatialVector& s) {
+  SpatialVector out;
+  out.head<3>() = w.Tc[b].transpose() * s.head<3>() + 2. * w.pc[b].cross(Vector3d(s.tail<3>()));
+  out.tail<3>().setZero();
+  return out;
+}
+
+/// The motion subspace columns of body i's joint in world coordinates.
+void worldMotionSubspace(const Model& model, Data& data, unsigned int i) {
+  const Joint& joint = model.mJoints[i];
+  const SpatialTransform to_world = data.X_base[i].inverse();
+  const unsigned int qi = joint.q_index;
+  if (joint.mDoFCount == 1) {
+    data.derivative_work.S.col(qi) = to_world.apply(data.S[i]);
+  } else {
+    for (unsigned int k = 0; k < joint.mDoFCount; ++k)
+      data.derivative_work.S.col(qi + k) =
+          to_world.apply(SpatialVector(data.multdof3_S[i].col(static_cast<Eigen::Index>(k))));
+  }
+}
+
+/// The derivative matrices from the world quantities of the RNEA at (Q, QDot, QDDot).
+void assembleDerivatives(const Model& model, Data& data, MatrixNd& dtau_dq, MatrixNd& dtau_dqdot) {
+  Data::DerivativeWork& w = data.derivative_work;
+  const unsigned int bodies = static_cast<unsigned int>(model.mBodies.size());
+  // Composites (backward pass, Featherstone Table 6.2 order).
+  for (unsigned int i = bodies - 1; i > 0; --i) {
+    const unsigned int parent = model.lambda[i];
+    if (parent == 0) continue;
+    w.F[parent] += w.F[i];
+    w.F_ext[parent] += w.F_ext[i];
+    w.Ic[parent] += w.Ic[i];
+    w.Tc[parent] += w.Tc[i];
+    w.pc[parent] += w.pc[i];
+  }
+  // Per-DoF vectors.
+  for (unsigned int b = 1; b < bodies; ++b) {
+    const unsigned int parent = model.lambda[b];
+    const SpatialVector v_parent = parent == 0 ? SpatialVector::Zero() : w.v[parent];
+    const SpatialVector a_parent = parent == 0 ? w.a[0] : w.a[parent];
+    const unsigned int qi = model.mJoints[b].q_index;
+    for (unsigned int k = 0; k < model.mJoints[b].mDoFCount; ++k) {
+      const unsigned int j = qi + k;
+      const SpatialVector S = w.S.col(j);
+      const SpatialVector wj = crossm(S, v_parent);
+      const SpatialVector cj = crossm(wj, v_parent) - crossm(S, a_parent);
+      const SpatialVector psi = crossm(SpatialVector(v_parent + w.v[b]), S);
+      w.w.col(j) = wj;
+      w.c.col(j) = cj;
+      w.psi.col(j) = psi;
+      w.alpha.col(j) = applyMTranspose(w, b, S);
+      w.beta.col(j) = w.Ic[b] * S;
+      w.zeta.col(j) = crossf(S, w.F[b]) - applyM(w, b, wj) + w.Ic[b] * cj;
+      w.gamma.col(j) = applyM(w, b, S) + w.Ic[b] * psi;
+      w.epsilon.col(j) = -crossf(S, w.F_ext[b]);
+    }
+  }
+  // Pairs on one path: walk from each body up to the root.
+  typedef Eigen::Map<const Eigen::Matrix<double, 6, 1> > Column;
+  const auto column = [](const Eigen::Matrix<double, 6, Eigen::Dynamic>& m, unsigned int j) {
+    return Column(m.data() + 6 * static_cast<Eigen::Index>(j));
+  };
+  for (unsigned int bi = 1; bi < bodies; ++bi) {
+    const Joint& joint_i = model.mJoints[bi];
+    for (unsigned int ki = 0; ki < joint_i.mDoFCount; ++ki) {
+      const unsigned int i = joint_i.q_index + ki;
+      const Eigen::Matrix<double, 6, 1> alpha = column(w.alpha, i), beta = column(w.beta, i),
+                                        epsilon = column(w.epsilon, i), zeta = column(w.zeta, i),
+                                        gamma = column(w.gamma, i);
+      for (unsigned int bj = bi; bj != 0; bj = model.lambda[bj]) {
+        const Joint& joint_j = model.mJoints[bj];
+        for (unsigned int kj = 0; kj < joint_j.mDoFCount; ++kj) {
+          const unsigned int j = joint_j.q_index + kj;
+          const Column S_j = column(w.S, j);
+          dtau_dq(i, j) = beta.dot(column(w.c, j)) - alpha.dot(column(w.w, j)) + epsilon.dot(S_j);
+          dtau_dqdot(i, j) = alpha.dot(S_j) + beta.dot(column(w.psi, j));
+          if (bj == bi) continue;
+          // j's body is a strict ancestor: the column of DoF i in row j.
+          dtau_dq(j, i) = S_j.dot(zeta);
+          dtau_dqdot(j, i) = S_j.dot(gamma);
+        }
+      }
+    }
+  }
+}
+
+void checkInputs(const char* fn, const Model& model, const VectorNd& Q, const VectorNd& QDot,
+                 const VectorNd& third, const char* third_name,
+                 const std::vector<SpatialVector>* f_ext) {
+  Internal::checkQ(fn, model, Q);
+  Internal::checkQDot(fn, model, QDot, "QDot");
+  Internal::checkQDot(fn, model, third, third_name);
+  Internal::checkExternalForces(fn, model, f_ext);
+  checkSupportedJoints(fn, model);
+}
+
+void inverseDynamicsDerivatives(const Model& model, Data& data, const VectorNd& Q,
+                                const VectorNd& QDot, const VectorNd& QDDot, MatrixNd& dtau_dq,
+                                MatrixNd& dtau_dqdot, const std::vector<SpatialVector>* f_ext) {
+  const Eigen::Index n = model.qdot_size;
+  resizeIfNeeded(dtau_dq, n);
+  resizeIfNeeded(dtau_dqdot, n);
+  dtau_dq.setZero();
+  dtau_dqdot.setZero();
+  Internal::rneaForwardPass<double>(model, data, Q, QDot, &QDDot, f_ext);
+  data.derivative_work.a[0] = data.a[0];  // -gravity, the same in every frame of the base
+  for (unsigned int i = 1; i < model.mBodies.size(); ++i) {
+    worldQuantities(model, data, i, f_ext);
+    worldMotionSubspace(model, data, i);
+  }
+  assembleDerivatives(model, data, dtau_dq, dtau_dqdot);
+}
+
+}  // namespace
+
+void InverseDynamicsDerivatives(const Model& model, Data& data, const VectorNd& Q,
+                                const VectorNd& QDot, const VectorNd& QDDot, MatrixNd& dtau_dq,
+                                MatrixNd& dtau_dqdot, const std::vector<SpatialVector>* f_ext) {
+  checkInputs("InverseDynamicsDerivatives", model, Q, QDot, QDDot, "QDDot", f_ext);
+  inverseDynamicsDerivatives(model, data, Q, QDot, QDDot, dtau_dq, dtau_dqdot, f_ext);
+}
+
+void InverseDynamicsDerivatives(Model& model, const VectorNd& Q, const VectorNd& QDot,
+                                const VectorNd& QDDot, MatrixNd& dtau_dq, MatrixNd& dtau_dqdot,
+                                const std::vector<SpatialVector>* f_ext) {
+  InverseDynamicsDerivatives(model, model.internalData(), Q, QDot, QDDot, dtau_dq, dtau_dqdot,
+                             f_ext);
+}
+
+void ForwardDynamicsDerivatives(const Model& model, Data& data, const VectorNd& Q,
+                                const VectorNd& QDot, const VectorNd& Tau, VectorNd& QDDot,
+                                MatrixNd& dqddot_dq, MatrixNd& dqddot_dqdot, MatrixNd& dqddot_dtau,
+                                const std::vector<SpatialVector>* f_ext) {
+  checkInputs("ForwardDynamicsDerivatives", model, Q, QDot, Tau, "Tau", f_ext);
+  const Eigen::Index n = model.qdot_size;
+  if (QDDot.size() != n) QDDot.resize(n);
+  resizeIfNeeded(dqddot_dtau, n);
+  // H qddot = tau - C(q, qdot) (Featherstone eq. 6.1), solved with the H^-1 the
+  // derivatives need anyway: CRBA and C cost less than a separate ABA.
+  MatrixNd& H = data.derivative_work.H;
+  NonlinearEffects<double>(model, data, Q, QDot, QDDot, f_ext);
+  QDDot = Tau - QDDot;
+  H.setZero();
+  CompositeRigidBodyAlgorithm<double>(model, data, Q, H, false);
+  Eigen::LLT<Eigen::Ref<MatrixNd> > llt(H);  // factorises H in place, no allocation
+  if (llt.info() != Eigen::Success)
+    throw Errors::RBDLError(
+        "ForwardDynamicsDerivatives: the joint-space inertia H is not positive definite (a "
+        "mass-less subtree?)");
+  llt.solveInPlace(QDDot);
+  dqddot_dtau.setIdentity();
+  llt.solveInPlace(dqddot_dtau);  // H^-1
+  // d qddot = H^-1 (d tau - dRNEA|qddot).
+  inverseDynamicsDerivatives(model, data, Q, QDot, QDDot, dqddot_dq, dqddot_dqdot, f_ext);
+  H = dqddot_dq;
+  dqddot_dq.noalias() = -dqddot_dtau * H;
+  H = dqddot_dqdot;
+  dqddot_dqdot.noalias() = -dqddot_dtau * H;
+}
+
+void ForwardDynamicsDerivatives(Model& model, const VectorNd& Q, const VectorNd& QDot,
+                                const VectorNd& Tau, VectorNd& QDDot, MatrixNd& dqddot_dq,
+                                MatrixNd& dqddot_dqdot, MatrixNd& dqddot_dtau,
+                                const std::vector<SpatialVector>* f_ext) {
+  ForwardDynamicsDerivatives(model, model.internalData(), Q, QDot, Tau, QDDot, dqddot_dq,
+                             dqddot_dqdot, dqddot_dtau, f_ext);
+}
+
+}  // namespace RigidBodyDynamics
