@@ -85,9 +85,8 @@ void resizeIfNeeded(MatrixNd& m, Eigen::Index n) {
 /// [T 0; -2 px 0] with T = wx A - A wx - (h v^T + v h^T) + 2 (v.h) 1 - nx
 /// (the top-right block is [w x h + m v - p]x = 0).
 void worldQuantities(const Model& model, Data& data, unsigned int i,
-                     const std::vector<SpatialVector>* f_ext) {
+                     const SpatialTransform& to_world, const std::vector<SpatialVector>* f_ext) {
   Data::DerivativeWork& w = data.derivative_work;
-  const SpatialTransform to_world = data.X_base[i].inverse();
   w.v[i] = to_world.apply(data.v[i]);
   w.a[i] = to_world.apply(data.a[i]);
   // data.f = I a + v x* I v - X* f_ext (body coordinates); X^T X* = 1.
@@ -123,9 +122,9 @@ SpatialVector applyMTranspose(const Data::DerivativeWork& w, unsigned int b,
 }
 
 /// The motion subspace columns of body i's joint in world coordinates.
-void worldMotionSubspace(const Model& model, Data& data, unsigned int i) {
+void worldMotionSubspace(const Model& model, Data& data, unsigned int i,
+                         const SpatialTransform& to_world) {
   const Joint& joint = model.mJoints[i];
-  const SpatialTransform to_world = data.X_base[i].inverse();
   const unsigned int qi = joint.q_index;
   if (joint.mDoFCount == 1) {
     data.derivative_work.S.col(qi) = to_world.apply(data.S[i]);
@@ -222,8 +221,9 @@ void inverseDynamicsDerivatives(const Model& model, Data& data, const VectorNd& 
   Internal::rneaForwardPass<double>(model, data, Q, QDot, &QDDot, f_ext);
   data.derivative_work.a[0] = data.a[0];  // -gravity, the same in every frame of the base
   for (unsigned int i = 1; i < model.mBodies.size(); ++i) {
-    worldQuantities(model, data, i, f_ext);
-    worldMotionSubspace(model, data, i);
+    const SpatialTransform to_world = data.X_base[i].inverse();
+    worldQuantities(model, data, i, to_world, f_ext);
+    worldMotionSubspace(model, data, i, to_world);
   }
   assembleDerivatives(model, data, dtau_dq, dtau_dqdot);
 }

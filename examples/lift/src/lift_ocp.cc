@@ -159,7 +159,7 @@ void LiftShootingSystem::dynamicsJacobian(int phase, const VectorNd& x, const Ve
     rhs.block(0, n, n, n) = -dID_dqdot;
   }
   const VectorNd zero = VectorNd::Zero(n);
-  const MatrixNd G0 = cs.G;
+  const MatrixNd& G0 = cs.G;  // at q: the differences write their G elsewhere
   MatrixNd G;
   VectorNd gamma(m);
   // The constraint part of R: [-G^T lambda; G qddot - gamma].

@@ -47,6 +47,7 @@ std::string forEachItemOnThreads(size_t threads, int count, const Work& work,
     if (!e.empty()) return e;
   return std::string();
 }
+
 constexpr double kInfinity = 1e20;
 
 void keepInfiniteBoundsInfinite(VectorNd& lower, VectorNd& upper) {
