@@ -93,7 +93,8 @@ endif()
 
 # The lift study's models, analyses and programs (examples/lift).
 if(TARGET sinew_lift)
-  sinew_add_test(test_lift_models lift/test_lift_models.cc lift/test_lift_ocp.cc)
+  sinew_add_test(test_lift_models lift/test_lift_models.cc lift/test_lift_ocp.cc
+                 lift/test_compact_ocp.cc)
   target_link_libraries(test_lift_models PRIVATE sinew_lift)
   if(SINEW_BUILD_ADDON_URDFREADER)
     target_link_libraries(test_lift_models PRIVATE Sinew::urdfreader)

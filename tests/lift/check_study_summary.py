@@ -14,7 +14,7 @@ COMMON = {
     "kkt_residual": (int, float), "phase_durations_s": list,
     "peak_lumbar_flexion_deg": (int, float), "peak_l5s1_extension_moment_Nm": (int, float),
     "peak_knee_flexion_deg": (int, float), "peak_hip_flexion_deg": (int, float),
-    "peak_knee_torque_Nm": (int, float),
+    "peak_knee_torque_Nm": (int, float), "formulation": str,
 }
 EXO = {
     "hip_motor_rotation_range_deg": (int, float), "lumbar_motor_rotation_range_deg": (int, float),
@@ -50,6 +50,8 @@ def main():
             fail("%s: key '%s' is not finite" % (path, key))
     if summary["case"] not in ("human", "exo"):
         fail("%s: case must be 'human' or 'exo'" % path)
+    if summary["formulation"] not in ("full", "compact"):
+        fail("%s: formulation must be 'full' or 'compact'" % path)
     if len(summary["phase_durations_s"]) != 3:
         fail("%s: expected 3 phase durations" % path)
     if summary["case"] == "exo":

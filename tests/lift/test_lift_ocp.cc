@@ -1,5 +1,6 @@
 // The lift study's OCP (examples/lift/lift_ocp.h): constraint rows per node
 // (lift-model.md §7.3), the dynamics Jacobian, the initial guess (§7.7).
+#include "jacobian_check.h"
 #include "lift/lift_ocp.h"
 
 #include <gtest/gtest.h>
@@ -56,34 +57,13 @@ TEST(LiftOcp, RowsPerNodeFollowTheSpec) {
 TEST(LiftOcp, DynamicsJacobianMatchesCentralDifferences) {
   LiftShootingSystem exo(Case::WithExo, {2, 2, 2});
   const int n = 24;
-  VectorNd x = VectorNd::Zero(2 * n), u = VectorNd::Constant(20, 0.2), xdot;
+  VectorNd x = VectorNd::Zero(2 * n), u = VectorNd::Constant(20, 0.2);
   x.head(n) = exo.model().startPose();
   for (int i = 0; i < n; ++i)
     x[n + i] = 0.1 * std::sin(1. + i);
   u[18] = 0.3, u[19] = -0.4;
-  for (int phase = 0; phase < 3; ++phase) {
-    MatrixNd A, B;
-    exo.dynamicsJacobian(phase, x, u, xdot, A, B);
-    VectorNd plus, minus;
-    for (int k = 0; k < 20; ++k) {
-      VectorNd up = u, um = u;
-      up[k] += 1e-6, um[k] -= 1e-6;
-      exo.dynamics(phase, x, up, plus);
-      exo.dynamics(phase, x, um, minus);
-      EXPECT_LT(((plus - minus) / 2e-6 - B.col(k)).cwiseAbs().maxCoeff(),
-                1e-5 * (1. + B.col(k).norm()))
-          << "phase " << phase << " control " << k;
-    }
-    for (int j = 0; j < 2 * n; j += 5) {
-      VectorNd xp = x, xm = x;
-      xp[j] += 1e-6, xm[j] -= 1e-6;
-      exo.dynamics(phase, xp, u, plus);
-      exo.dynamics(phase, xm, u, minus);
-      EXPECT_LT(((plus - minus) / 2e-6 - A.col(j)).cwiseAbs().maxCoeff(),
-                1e-4 * (1. + A.col(j).norm()))
-          << "phase " << phase << " state " << j;
-    }
-  }
+  for (int phase = 0; phase < 3; ++phase)
+    sinew_test::expectDynamicsJacobianMatchesCentralDifferences(exo, phase, x, u, 1, 5);
 }
 
 // The coupling row is an equal and opposite pair of lumbar torques: the coupled

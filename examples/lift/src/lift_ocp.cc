@@ -65,6 +65,10 @@ const double kExoBounds[9][3] = {{-1.0, 1.0, 2.5},
 
 }  // namespace
 
+std::vector<int> compactIndependentCoordinates(const Coordinates& c) {
+  return {c.hip, c.knee, c.ankle, c.lumbar1, c.neck, c.shoulder, c.elbow, c.wrist};
+}
+
 std::vector<ocp::PhaseSpec> liftPhases(const LiftOcpSettings& s) {
   return {{"bend", s.intervals[0], 1.50, 1.1, 1.8},
           {"load", s.intervals[1], 0.72, 0.72, 0.72},
@@ -226,7 +230,17 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
   const bool phase3_start = phase == 2 && node.index_in_phase == 0;
 
   // (b) start: pose (15), exo consistency (9 weld errors), all velocities zero.
-  if (node.node == 0) {
+  const bool reduced = formulation_.reduced_coordinates;
+  if (node.node == 0 && reduced) {
+    // The dependent coordinates start at the start pose by construction.
+    const std::vector<int> independent = compactIndependentCoordinates(c);
+    for (int i : independent)
+      add(values ? s->q[i] : 0., start_pose_[i], start_pose_[i], 1.);
+    if (!formulation_.authors_boundary_conditions)  // else only G qdot = 0: implied
+      for (int i : independent)
+        add(values ? s->qdot[i] : 0., 0., 0., 1.);
+  }
+  if (node.node == 0 && !reduced) {
     for (int k = 0; k < 15; ++k) {
       const int i = c.box_x + k;
       add(values ? s->q[i] : 0., start_pose_[i], start_pose_[i], 1.);
@@ -299,7 +313,7 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
         add(values ? s->qdot[j] : 0., 0., 0., 1.);
     } else {
       for (int j : c.actuatedHumanJoints())
-        add(values ? s->qdot[j] : 0., 0., 0., 1.);
+        if (!reduced || j != c.lumbar2) add(values ? s->qdot[j] : 0., 0., 0., 1.);
     }
   }
   // (a) path constraints. The lumbar coupling is implied where all velocities

@@ -1,12 +1,14 @@
 // lift-study: predicts the stoop lift of the 15 kg box by optimal control
 // (lift-model.md §7), with or without the exoskeleton.
 //
-//   lift-study [--case human|exo] [--solver ipopt|slsqp] [--quick] [--intervals N1,N2,N3]
+//   lift-study [--case human|exo] [--solver ipopt|slsqp] [--formulation full|compact]
+//              [--quick] [--intervals N1,N2,N3]
 //              [--tolerance 1e-8] [--max-iterations N] [--time-limit S]
 //              [--warm-start DIR] [--out DIR] [--no-plots]
 //              [--lumbar-coupling dynamics|nodes] [--authors-boundary-conditions]
 //              [--data DIR] [--compare-with DIR] [--ipopt-print-level N]
 #include "lift/analysis.h"
+#include "lift/compact_ocp.h"
 #include "lift/lift_ocp.h"
 #include "lift/output.h"
 #include "lift/simulation.h"
@@ -20,6 +22,7 @@
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 using namespace sinew::lift;
@@ -34,7 +37,9 @@ const double kDeg = 180. / M_PI;
 int usage(const std::string& message) {
   std::cerr
       << "lift-study: " << message << "\n"
-      << "usage: lift-study [--case human|exo] [--solver ipopt|slsqp] [--quick]\n"
+      << "usage: lift-study [--case human|exo] [--solver ipopt|slsqp] [--formulation "
+         "full|compact]\n"
+      << "                  [--quick]\n"
       << "                  [--intervals N1,N2,N3] [--tolerance 1e-8] [--max-iterations N]\n"
       << "                  [--time-limit S] [--warm-start DIR] [--out DIR] [--no-plots]\n"
       << "                  [--lumbar-coupling dynamics|nodes] [--authors-boundary-conditions]\n"
@@ -133,11 +138,12 @@ void writeRecordedLift(const std::string& data_dir, const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string case_name = "human", solver = "ipopt", out_dir, warm_start, compare_with;
+  std::string case_name = "human", solver = "ipopt", out_dir, warm_start, compare_with, formulation;
   std::string data_dir = "../shared/data/stoop2";
   LiftOcpSettings settings;
   ocp::SolverOptions solver_options;
-  bool plots = true, quick = false, static_guess = false, tolerance_given = false;
+  bool plots = true, quick = false, static_guess = false, tolerance_given = false,
+       intervals_given = false, max_iterations_given = false;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
@@ -146,9 +152,14 @@ int main(int argc, char** argv) {
         case_name = argv[++i];
       else if (arg == "--solver" && has_value)
         solver = argv[++i];
-      else if (arg == "--quick")
+      else if (arg == "--formulation" && has_value) {
+        formulation = argv[++i];
+        if (formulation != "full" && formulation != "compact")
+          return usage("--formulation takes 'full' or 'compact', got '" + formulation + "'");
+      } else if (arg == "--quick")
         quick = true;
       else if (arg == "--intervals" && has_value) {
+        intervals_given = true;
         std::stringstream list(argv[++i]);
         std::string item;
         for (int p = 0; p < 3; ++p) {
@@ -159,9 +170,10 @@ int main(int argc, char** argv) {
       } else if (arg == "--tolerance" && has_value) {
         settings.tolerance = parseNumber(arg, argv[++i]);
         tolerance_given = true;
-      } else if (arg == "--max-iterations" && has_value)
+      } else if (arg == "--max-iterations" && has_value) {
         solver_options.max_iterations = static_cast<int>(parseNumber(arg, argv[++i]));
-      else if (arg == "--time-limit" && has_value)
+        max_iterations_given = true;
+      } else if (arg == "--time-limit" && has_value)
         solver_options.max_seconds = parseNumber(arg, argv[++i]);
       else if (arg == "--warm-start" && has_value)
         warm_start = argv[++i];
@@ -206,22 +218,44 @@ int main(int argc, char** argv) {
       if (std::filesystem::exists(sibling / "summary.json")) compare_with = sibling.string();
     }
 
-    const LiftShootingSystem system(settings.which, settings.intervals, settings.formulation);
+    // SLSQP is dense: it solves the compact formulation unless told otherwise.
+    if (formulation.empty()) formulation = solver == "slsqp" ? "compact" : "full";
+    const bool compact = formulation == "compact";
+    if (compact && !intervals_given) settings.intervals = kCompactIntervals;
+    // SLSQP's iterations are NLopt's function evaluations (line-search trials included).
+    if (solver == "slsqp" && !max_iterations_given) solver_options.max_iterations = 20000;
+    std::unique_ptr<CompactLiftSystem> compact_system;
+    std::unique_ptr<LiftShootingSystem> full_system;
+    if (compact)
+      compact_system = std::make_unique<CompactLiftSystem>(settings.which, settings.intervals,
+                                                           settings.formulation);
+    else
+      full_system = std::make_unique<LiftShootingSystem>(settings.which, settings.intervals,
+                                                         settings.formulation);
+    const ocp::ShootingSystem& system =
+        compact ? static_cast<const ocp::ShootingSystem&>(*compact_system) : *full_system;
+    const LiftShootingSystem& spec_system = compact ? compact_system->fullSystem() : *full_system;
     ocp::ShootingOptions shooting;
     shooting.integrator.absolute_tolerance = shooting.integrator.relative_tolerance =
         settings.tolerance;
     shooting.threads = settings.threads;
     ocp::MultipleShootingProblem problem(system, liftPhases(settings), shooting);
-    const int nx = system.stateSize(), nu = system.controlSize();
-    problem.setInitialGuess(warm_start.empty()
-                                ? liftInitialGuess(problem, system.model(), static_guess)
-                                : readWarmStart(warm_start, problem, system.model(), nx, nu));
+    // Guesses and warm starts are full states (nodes.csv is always written in
+    // the spec model's coordinates); the compact formulation keeps its part.
+    const int nx = 2 * static_cast<int>(spec_system.model().dofCount()), nu = system.controlSize();
+    ocp::ShootingTrajectory guess =
+        warm_start.empty() ? liftInitialGuess(problem, spec_system.model(), static_guess)
+                           : readWarmStart(warm_start, problem, spec_system.model(), nx, nu);
+    if (compact)
+      for (VectorNd& x : guess.states)
+        x = compact_system->reducedState(x);
+    problem.setInitialGuess(guess);
     StagedFolder out(out_dir);
-    std::cout << "Lift study, case " << caseName(settings.which) << ", solver " << solver << ": "
-              << settings.intervals[0] << "/" << settings.intervals[1] << "/"
-              << settings.intervals[2] << " intervals, " << problem.variableCount()
-              << " variables, " << problem.constraintCount() << " constraints, RKF45 tolerance "
-              << settings.tolerance
+    std::cout << "Lift study, case " << caseName(settings.which) << ", solver " << solver << ", "
+              << formulation << " formulation: " << settings.intervals[0] << "/"
+              << settings.intervals[1] << "/" << settings.intervals[2] << " intervals, "
+              << problem.variableCount() << " variables, " << problem.constraintCount()
+              << " constraints, RKF45 tolerance " << settings.tolerance
               << (warm_start.empty() ? ", naive guess (§7.7)" : ", warm start from " + warm_start)
               << "\n";
     std::cout << " iter        cost    violation       step   time [s]" << std::endl;
@@ -233,13 +267,19 @@ int main(int argc, char** argv) {
     };
     const ocp::SolverResult r = ocp::solve(solver, problem, solver_options);
     const ocp::ShootingTrajectory t = problem.decode(r.x);
-    std::cout << std::defaultfloat << "Solver: " << r.message << "; " << r.iterations
-              << " iterations, " << r.seconds << " s; cost " << r.objective << ", max violation "
-              << r.max_constraint_violation << ", KKT residual " << r.kkt_residual
-              << (r.converged ? " (converged)" : " (NOT converged)") << "\n";
+    std::cout << std::defaultfloat << std::setprecision(6) << "Solver: " << r.message << "; "
+              << r.iterations << " iterations, " << r.seconds << " s; cost " << r.objective
+              << ", max violation " << r.max_constraint_violation << ", KKT residual "
+              << r.kkt_residual << (r.converged ? " (converged)" : " (NOT converged)") << "\n";
 
     // Node quantities.
-    LiftShootingSystem evaluator(system);
+    LiftShootingSystem evaluator(spec_system);
+    std::unique_ptr<CompactLiftSystem> reconstruction =
+        compact ? std::make_unique<CompactLiftSystem>(*compact_system) : nullptr;
+    // The spec model's state of a node or sample state of the solution.
+    const auto fullState = [&](int phase, const VectorNd& x) {
+      return compact ? reconstruction->fullState(phase, x) : x;
+    };
     const LiftModel& lift = evaluator.model();
     const Coordinates& c = lift.coordinates();
     std::vector<std::string> header = {"phase", "node", "t"};
@@ -272,7 +312,7 @@ int main(int argc, char** argv) {
     std::array<PlanarWrench, 3> peak_interaction;
     for (int k = 0; k < problem.nodeCount(); ++k) {
       const ocp::NodeInfo info = problem.nodeInfo(k, t.durations);
-      const VectorNd& x = t.states[static_cast<size_t>(k)];
+      const VectorNd x = fullState(info.phase, t.states[static_cast<size_t>(k)]);
       const VectorNd& u = t.controls[static_cast<size_t>(k)];
       const LiftNodeState s = evaluator.evaluateNode(info.phase, x, u);
       std::vector<double> row = {static_cast<double>(info.phase + 1), static_cast<double>(k),
@@ -325,7 +365,7 @@ int main(int argc, char** argv) {
       for (int j = 0; j <= kSamples; ++j) {
         if (j == kSamples && !last_interval) break;  // the next interval's first sample
         const double w = static_cast<double>(j) / kSamples;
-        const VectorNd& x = samples[static_cast<size_t>(j)].second;
+        const VectorNd x = fullState(info.phase, samples[static_cast<size_t>(j)].second);
         const VectorNd u = (1. - w) * t.controls[static_cast<size_t>(k)] +
                            w * t.controls[static_cast<size_t>(k) + 1];
         const LiftNodeState s = evaluator.evaluateNode(info.phase, x, u);
@@ -375,6 +415,7 @@ int main(int argc, char** argv) {
     JsonObject s;
     s.add("case", std::string(caseName(settings.which)))
         .add("solver", solver)
+        .add("formulation", formulation)
         .add("intervals", std::vector<double>{static_cast<double>(settings.intervals[0]),
                                               static_cast<double>(settings.intervals[1]),
                                               static_cast<double>(settings.intervals[2])})

@@ -35,7 +35,16 @@ struct LiftFormulation {
   /// (feet, box, exo consistency) instead of all velocities; end with pelvis
   /// and box velocities zero instead of the nine joint velocities.
   bool authors_boundary_conditions = false;
+  /// The node rows of the compact formulation (compact_ocp.h): the start node
+  /// fixes only the independent coordinates and rates, and the end node's
+  /// joint rates leave out lumbar 2 (it equals lumbar 1); the other start and
+  /// end rows would be identities of the reduced coordinates.
+  bool reduced_coordinates = false;
 };
+
+/// The independent coordinates of the compact formulation (indices into q):
+/// hip, knee, ankle, lumbar 1, neck, shoulder, elbow, wrist.
+std::vector<int> compactIndependentCoordinates(const Coordinates& c);
 
 /// Grid and tolerances of the study.
 struct LiftOcpSettings {
@@ -89,6 +98,8 @@ class LiftShootingSystem : public ocp::ShootingSystem {
   /// evaluateNode without the forces (q, qdot, qddot, tau, lambda).
   LiftNodeState accelerations(int phase, const VectorNd& x, const VectorNd& u);
   const LiftModel& model() const { return lift_; }
+  /// The model with its own Data, for evaluations outside the system's calls.
+  LiftModel& model() { return lift_; }
   /// The constraint set and row map of a phase (0-based).
   const PhaseConstraints& phaseConstraints(int phase) const {
     return phases_.at(static_cast<size_t>(phase));

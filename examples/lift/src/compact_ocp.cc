@@ -1,0 +1,338 @@
+// The lift OCP in reduced coordinates (see compact_ocp.h).
+#include "lift/compact_ocp.h"
+
+#include <rbdl/rbdl_errors.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace sinew {
+namespace lift {
+
+using namespace RigidBodyDynamics;
+using namespace RigidBodyDynamics::Math;
+
+namespace {
+
+/// World pitch (rad, about +y) of a body: E is RBDL's world-to-body rotation,
+/// E = roty(theta) = [c 0 -s; 0 1 0; s 0 c] for a rotation theta about +y.
+double worldPitch(Model& model, const VectorNd& q, unsigned int body) {
+  const Matrix3d E = CalcBodyWorldOrientation(model, q, body, false);
+  return std::atan2(E(2, 0), E(0, 0));
+}
+
+LiftFormulation compactFormulation(LiftFormulation f) {
+  if (!f.lumbar_coupling_in_dynamics)
+    throw Errors::RBDLMissingImplementationError(
+        "compact lift formulation: the lumbar coupling is eliminated (q_L2 follows q_L1), so "
+        "it cannot be a node row ('--lumbar-coupling nodes')");
+  f.reduced_coordinates = true;
+  return f;
+}
+
+}  // namespace
+
+CompactLiftSystem::CompactLiftSystem(Case which, const std::array<int, 3>& intervals,
+                                     LiftFormulation formulation)
+    : full_(which, intervals, compactFormulation(formulation)) {
+  const LiftModel& lift = full_.model();
+  const Coordinates& c = lift.coordinates();
+  independent_ = compactIndependentCoordinates(c);
+  dependent_ = {c.pelvis_x, c.pelvis_z, c.pelvis_pitch, c.box_x, c.box_z, c.box_pitch, c.lumbar2};
+  if (lift.hasExo())
+    for (int i = c.exo_x; i <= c.exo_torso_module; ++i)
+      exo_.push_back(i);
+  dependent_.insert(dependent_.end(), exo_.begin(), exo_.end());
+  for (int p = 0; p < 3; ++p) {
+    const ConstraintRows& r = full_.phaseConstraints(p).rows;
+    std::vector<int>& rows = eliminated_rows_[static_cast<size_t>(p)];
+    rows = {r.heel_x, r.heel_z, r.toe_z};
+    if (p < 2)
+      rows.insert(rows.end(), {r.box_com_x, r.box_com_z, r.box_bottom_x});
+    else
+      rows.insert(rows.end(), {r.hand_weld, r.hand_weld + 1, r.hand_weld + 2});
+    rows.push_back(r.lumbar_coupling);
+    if (lift.hasExo())
+      for (int weld : r.exo_weld)
+        rows.insert(rows.end(), {weld, weld + 1, weld + 2});
+  }
+  start_q_ = lift.startPose();
+  last_exo_q_ = VectorNd::Zero(static_cast<Eigen::Index>(exo_.size()));
+  for (size_t k = 0; k < exo_.size(); ++k)
+    last_exo_q_[static_cast<Eigen::Index>(k)] = start_q_[exo_[k]];
+  for (int p = 0; p < 3; ++p)
+    for (int weld : full_.phaseConstraints(p).rows.exo_weld)
+      if (weld >= 0)
+        exo_rows_[static_cast<size_t>(p)].insert(exo_rows_[static_cast<size_t>(p)].end(),
+                                                 {weld, weld + 1, weld + 2});
+  lumbar_offset_ = start_q_[c.lumbar2] - start_q_[c.lumbar1];
+  Model& model = full_.model().mutableModel();
+  UpdateKinematicsCustom(model, &start_q_, nullptr, nullptr);
+  foot_angle_ = worldPitch(model, start_q_, lift.foot);
+  heel_ = CalcBodyToBaseCoordinates(model, start_q_, lift.foot, points::heel, false);
+}
+
+CompactLiftSystem::CompactLiftSystem(const CompactLiftSystem& other)
+    : ocp::ShootingSystem(other),
+      full_(other.full_),
+      independent_(other.independent_),
+      dependent_(other.dependent_),
+      eliminated_rows_(other.eliminated_rows_),
+      start_q_(other.start_q_),
+      lumbar_offset_(other.lumbar_offset_),
+      foot_angle_(other.foot_angle_),
+      heel_(other.heel_),
+      exo_(other.exo_),
+      exo_rows_(other.exo_rows_),
+      last_exo_q_(other.last_exo_q_) {}
+
+std::unique_ptr<ocp::ShootingSystem> CompactLiftSystem::clone() const {
+  return std::make_unique<CompactLiftSystem>(*this);
+}
+
+void CompactLiftSystem::checkState(const VectorNd& x, const char* what) const {
+  if (x.size() != stateSize()) {
+    std::ostringstream msg;
+    msg << "compact lift formulation, " << what << ": expected a reduced state of size "
+        << stateSize() << ", got " << x.size();
+    throw Errors::RBDLSizeMismatchError(msg.str());
+  }
+}
+
+VectorNd CompactLiftSystem::fullPositions(int phase, const VectorNd& q_independent) {
+  const LiftModel& lift = full_.model();
+  const Coordinates& c = lift.coordinates();
+  Model& model = full_.model().mutableModel();
+  VectorNd q = start_q_;
+  for (size_t k = 0; k < independent_.size(); ++k)
+    q[independent_[k]] = q_independent[static_cast<Eigen::Index>(k)];
+  q[c.lumbar2] = q[c.lumbar1] + lumbar_offset_;
+  // Pelvis: rotations about +y add up along the chain, and the planar root
+  // translates along world x and z, so the foot's pitch fixes the pelvis pitch
+  // and the heel's position then fixes the pelvis position.
+  q[c.pelvis_x] = q[c.pelvis_z] = q[c.pelvis_pitch] = 0.;
+  UpdateKinematicsCustom(model, &q, nullptr, nullptr);
+  q[c.pelvis_pitch] = foot_angle_ - worldPitch(model, q, lift.foot);
+  UpdateKinematicsCustom(model, &q, nullptr, nullptr);
+  const Vector3d heel = CalcBodyToBaseCoordinates(model, q, lift.foot, points::heel, false);
+  q[c.pelvis_x] = heel_.x() - heel.x();
+  q[c.pelvis_z] = heel_.z() - heel.z();
+  if (phase == 2) {
+    // Welded: the box handle frame is the hand's grip frame (identity orientations).
+    UpdateKinematicsCustom(model, &q, nullptr, nullptr);
+    const Vector3d grip = CalcBodyToBaseCoordinates(model, q, lift.hand, points::grip, false);
+    q[c.box_pitch] = worldPitch(model, q, lift.hand);
+    q[c.box_x] = q[c.box_z] = 0.;
+    UpdateKinematicsCustom(model, &q, nullptr, nullptr);
+    const Vector3d handle =
+        CalcBodyToBaseCoordinates(model, q, lift.box, points::box_handle, false);
+    q[c.box_x] = grip.x() - handle.x();
+    q[c.box_z] = grip.z() - handle.z();
+  }
+  if (!exo_.empty()) closeExoWelds(phase, q);
+  UpdateKinematicsCustom(model, &q, nullptr, nullptr);
+  return q;
+}
+
+void CompactLiftSystem::closeExoWelds(int phase, VectorNd& q) {
+  // Newton on the nine weld rows in the nine exo coordinates, from the last
+  // closed pose (the evaluations of an interval move little between calls).
+  Model& model = full_.model().mutableModel();
+  ConstraintSet& cs = const_cast<ConstraintSet&>(full_.phaseConstraints(phase).set);
+  const std::vector<int>& rows = exo_rows_[static_cast<size_t>(phase)];
+  const Eigen::Index ne = static_cast<Eigen::Index>(exo_.size());
+  for (Eigen::Index k = 0; k < ne; ++k)
+    q[exo_[static_cast<size_t>(k)]] = last_exo_q_[k];
+  VectorNd err = VectorNd::Zero(cs.size());
+  MatrixNd Ge(ne, ne);
+  double residual = 0.;
+  constexpr int kMaxNewtonSteps = 30;
+  for (int step = 0, converged_steps = 0; step < kMaxNewtonSteps; ++step) {
+    UpdateKinematicsCustom(model, &q, nullptr, nullptr);
+    CalcConstraintsPositionError(model, q, cs, err, false);
+    residual = 0.;
+    for (int r : rows)
+      residual = std::max(residual, std::fabs(err[r]));
+    if (!std::isfinite(residual)) break;
+    // One more step after 1e-13 reaches the round-off floor (quadratic convergence).
+    if (residual < 1e-13 && ++converged_steps > 1) {
+      for (Eigen::Index k = 0; k < ne; ++k)
+        last_exo_q_[k] = q[exo_[static_cast<size_t>(k)]];
+      return;
+    }
+    CalcConstraintsJacobian(model, q, cs, G_, false);
+    VectorNd e(ne);
+    for (Eigen::Index r = 0; r < ne; ++r) {
+      e[r] = err[rows[static_cast<size_t>(r)]];
+      for (Eigen::Index k = 0; k < ne; ++k)
+        Ge(r, k) = G_(rows[static_cast<size_t>(r)], exo_[static_cast<size_t>(k)]);
+    }
+    const VectorNd dq = Eigen::PartialPivLU<MatrixNd>(Ge).solve(e);
+    for (Eigen::Index k = 0; k < ne; ++k)
+      q[exo_[static_cast<size_t>(k)]] -= dq[k];
+  }
+  std::ostringstream msg;
+  msg << "compact lift formulation, phase " << phase + 1
+      << ": the exo welds do not close at this human pose (weld residual " << residual << " after "
+      << kMaxNewtonSteps << " Newton steps)";
+  throw Errors::RBDLError(msg.str());
+}
+
+void CompactLiftSystem::fullRates(int phase, const VectorNd& q, const VectorNd& qdot_independent,
+                                  VectorNd& qdot, MatrixNd* N) {
+  Model& model = full_.model().mutableModel();
+  ConstraintSet& cs = const_cast<ConstraintSet&>(full_.phaseConstraints(phase).set);
+  CalcConstraintsJacobian(model, q, cs, G_, false);
+  const std::vector<int>& rows = eliminated_rows_[static_cast<size_t>(phase)];
+  const Eigen::Index nd = static_cast<Eigen::Index>(dependent_.size());
+  const Eigen::Index ni = static_cast<Eigen::Index>(independent_.size());
+  MatrixNd Gd(nd, nd), Gi(nd, ni);
+  for (Eigen::Index r = 0; r < nd; ++r) {
+    for (Eigen::Index k = 0; k < nd; ++k)
+      Gd(r, k) = G_(rows[static_cast<size_t>(r)], dependent_[static_cast<size_t>(k)]);
+    for (Eigen::Index k = 0; k < ni; ++k)
+      Gi(r, k) = G_(rows[static_cast<size_t>(r)], independent_[static_cast<size_t>(k)]);
+  }
+  const MatrixNd Nd = -Eigen::PartialPivLU<MatrixNd>(Gd).solve(Gi);
+  qdot = VectorNd::Zero(q.size());
+  const VectorNd qdot_dependent = Nd * qdot_independent;
+  for (Eigen::Index k = 0; k < ni; ++k)
+    qdot[independent_[static_cast<size_t>(k)]] = qdot_independent[k];
+  for (Eigen::Index k = 0; k < nd; ++k)
+    qdot[dependent_[static_cast<size_t>(k)]] = qdot_dependent[k];
+  if (N) {
+    *N = MatrixNd::Zero(q.size(), ni);
+    for (Eigen::Index k = 0; k < ni; ++k)
+      (*N)(independent_[static_cast<size_t>(k)], k) = 1.;
+    for (Eigen::Index k = 0; k < nd; ++k)
+      N->row(dependent_[static_cast<size_t>(k)]) = Nd.row(k);
+  }
+}
+
+VectorNd CompactLiftSystem::fullState(int phase, const VectorNd& x) {
+  checkState(x, "fullState");
+  if (phase < 0 || phase > 2) {
+    std::ostringstream msg;
+    msg << "compact lift formulation: phase " << phase << " does not exist (expected 0, 1 or 2)";
+    throw Errors::RBDLInvalidParameterError(msg.str());
+  }
+  const Eigen::Index ni = static_cast<Eigen::Index>(independent_.size());
+  const VectorNd q = fullPositions(phase, x.head(ni));
+  VectorNd qdot;
+  fullRates(phase, q, x.tail(ni), qdot, nullptr);
+  VectorNd full(2 * q.size());
+  full << q, qdot;
+  return full;
+}
+
+VectorNd CompactLiftSystem::reducedState(const VectorNd& full_x) const {
+  const Eigen::Index n = static_cast<Eigen::Index>(full_.model().dofCount());
+  if (full_x.size() != 2 * n) {
+    std::ostringstream msg;
+    msg << "compact lift formulation, reducedState: expected a full state of size " << 2 * n
+        << ", got " << full_x.size();
+    throw Errors::RBDLSizeMismatchError(msg.str());
+  }
+  const Eigen::Index ni = static_cast<Eigen::Index>(independent_.size());
+  VectorNd x(2 * ni);
+  for (Eigen::Index k = 0; k < ni; ++k) {
+    x[k] = full_x[independent_[static_cast<size_t>(k)]];
+    x[ni + k] = full_x[n + independent_[static_cast<size_t>(k)]];
+  }
+  return x;
+}
+
+void CompactLiftSystem::dynamics(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot) {
+  const VectorNd full_x = fullState(phase, x);
+  VectorNd full_xdot;
+  full_.dynamics(phase, full_x, u, full_xdot);
+  xdot = reducedState(full_xdot);
+}
+
+void CompactLiftSystem::dynamicsJacobian(int phase, const VectorNd& x, const VectorNd& u,
+                                         VectorNd& xdot, MatrixNd& A, MatrixNd& B) {
+  checkState(x, "dynamicsJacobian");
+  const Eigen::Index ni = static_cast<Eigen::Index>(independent_.size());
+  const Eigen::Index n = static_cast<Eigen::Index>(full_.model().dofCount());
+  const VectorNd q = fullPositions(phase, x.head(ni));
+  VectorNd qdot;
+  MatrixNd N;
+  fullRates(phase, q, x.tail(ni), qdot, &N);
+  // d x_full / d x_r = [N 0; d(N qdot_i)/d q_i N].
+  MatrixNd T = MatrixNd::Zero(2 * n, 2 * ni);
+  T.topLeftCorner(n, ni) = N;
+  T.bottomRightCorner(n, ni) = N;
+  VectorNd qi = x.head(ni), qdot_h;
+  for (Eigen::Index j = 0; j < ni; ++j) {
+    const double original = qi[j], h = 1e-7 * std::max(1., std::fabs(original));
+    qi[j] = original + h;
+    fullRates(phase, fullPositions(phase, qi), x.tail(ni), qdot_h, nullptr);
+    qi[j] = original;
+    T.block(n, j, n, 1) = (qdot_h - qdot) / h;
+  }
+  VectorNd full_x(2 * n), full_xdot;
+  full_x << q, qdot;
+  MatrixNd full_A, full_B;
+  full_.dynamicsJacobian(phase, full_x, u, full_xdot, full_A, full_B);
+  xdot = reducedState(full_xdot);
+  A = MatrixNd::Zero(2 * ni, 2 * ni);
+  A.topRightCorner(ni, ni).setIdentity();
+  B = MatrixNd::Zero(2 * ni, full_B.cols());
+  for (Eigen::Index k = 0; k < ni; ++k) {
+    const Eigen::Index row = n + independent_[static_cast<size_t>(k)];
+    A.row(ni + k) = full_A.row(row) * T;
+    B.row(ni + k) = full_B.row(row);
+  }
+}
+
+double CompactLiftSystem::runningCost(int phase, const VectorNd&, const VectorNd& u) {
+  return full_.runningCost(phase, VectorNd(), u);  // activations only (§7.4)
+}
+
+void CompactLiftSystem::runningCostGradient(int phase, const VectorNd& x, const VectorNd& u,
+                                            VectorNd& Lx, VectorNd& Lu) {
+  full_.runningCostGradient(phase, x, u, Lx, Lu);  // no state dependence: Lx = 0 of x's size
+}
+
+int CompactLiftSystem::nodeConstraintCount(const ocp::NodeInfo& node) const {
+  return full_.nodeConstraintCount(node);
+}
+
+void CompactLiftSystem::nodeConstraints(const ocp::NodeInfo& node, const VectorNd& x,
+                                        const VectorNd& u, VectorNd& c) {
+  full_.nodeConstraints(node, fullState(node.phase, x), u, c);
+}
+
+void CompactLiftSystem::nodeConstraintBounds(const ocp::NodeInfo& node, VectorNd& lower,
+                                             VectorNd& upper) const {
+  full_.nodeConstraintBounds(node, lower, upper);
+}
+
+VectorNd CompactLiftSystem::nodeConstraintScale(const ocp::NodeInfo& node) const {
+  return full_.nodeConstraintScale(node);
+}
+
+void CompactLiftSystem::stateBounds(const ocp::NodeInfo& node, VectorNd& lower,
+                                    VectorNd& upper) const {
+  VectorNd full_lower, full_upper;
+  full_.stateBounds(node, full_lower, full_upper);
+  lower = reducedState(full_lower), upper = reducedState(full_upper);
+  const Coordinates& c = full_.model().coordinates();
+  const Eigen::Index lumbar =
+      std::find(independent_.begin(), independent_.end(), c.lumbar1) - independent_.begin();
+  lower[lumbar] = std::max(lower[lumbar], full_lower[c.lumbar2] - lumbar_offset_);
+  upper[lumbar] = std::min(upper[lumbar], full_upper[c.lumbar2] - lumbar_offset_);
+}
+
+void CompactLiftSystem::controlBounds(const ocp::NodeInfo& node, VectorNd& lower,
+                                      VectorNd& upper) const {
+  full_.controlBounds(node, lower, upper);
+}
+
+VectorNd CompactLiftSystem::stateScale() const {
+  return reducedState(full_.stateScale());
+}
+
+}  // namespace lift
+}  // namespace sinew
