@@ -111,13 +111,13 @@ endif()
 # pkg-config, and a Sinew::core user without urdfdom and NLopt. Needs the whole build (install).
 if(SINEW_INSTALL AND NOT SINEW_SANITIZE AND NOT SINEW_FUZZ AND SINEW_BUILD_ADDON_URDFREADER
    AND SINEW_BUILD_ADDON_MUSCLE)
-  foreach(step install find-install find-build-tree add-subdirectory pkg-config core-only errors)
+  foreach(step install find-install find-build-tree add-subdirectory pkg-config core-only errors ocp)
     string(REPLACE "-" "_" name consumer_${step})
     add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run-consumer-tests
                                   ${step} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer)
     set_tests_properties(${name} PROPERTIES LABELS consumer TIMEOUT 900
       PASS_REGULAR_EXPRESSION "run-consumer-tests ${step}: ok")
-    if(step MATCHES "^(find-install|pkg-config|core-only|errors)$")
+    if(step MATCHES "^(find-install|pkg-config|core-only|errors|ocp)$")
       set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED sinew_consumer_install)
     endif()
   endforeach()

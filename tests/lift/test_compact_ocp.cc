@@ -50,6 +50,9 @@ TEST_P(CompactLiftCases, ReconstructedStatesSatisfyTheEliminatedConstraints) {
       const VectorNd xr = reducedTestState(compact, seed);
       const VectorNd x = compact.fullState(phase, xr);
       ASSERT_EQ(x.size(), 2 * n);
+      // A function of the reduced state: the same after reconstructing another one.
+      compact.fullState(phase, reducedTestState(compact, seed + 7));
+      EXPECT_LT((compact.fullState(phase, xr) - x).cwiseAbs().maxCoeff(), 1e-14);
       const VectorNd q = x.head(n), qdot = x.tail(n);
       EXPECT_LT((compact.reducedState(x) - xr).norm(), 1e-15);
       UpdateKinematicsCustom(model, &q, nullptr, nullptr);

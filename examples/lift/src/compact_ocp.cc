@@ -58,9 +58,6 @@ CompactLiftSystem::CompactLiftSystem(Case which, const std::array<int, 3>& inter
         rows.insert(rows.end(), {weld, weld + 1, weld + 2});
   }
   start_q_ = lift.startPose();
-  last_exo_q_ = VectorNd::Zero(static_cast<Eigen::Index>(exo_.size()));
-  for (size_t k = 0; k < exo_.size(); ++k)
-    last_exo_q_[static_cast<Eigen::Index>(k)] = start_q_[exo_[k]];
   for (int p = 0; p < 3; ++p)
     for (int weld : full_.phaseConstraints(p).rows.exo_weld)
       if (weld >= 0)
@@ -84,8 +81,7 @@ CompactLiftSystem::CompactLiftSystem(const CompactLiftSystem& other)
       foot_angle_(other.foot_angle_),
       heel_(other.heel_),
       exo_(other.exo_),
-      exo_rows_(other.exo_rows_),
-      last_exo_q_(other.last_exo_q_) {}
+      exo_rows_(other.exo_rows_) {}
 
 std::unique_ptr<ocp::ShootingSystem> CompactLiftSystem::clone() const {
   return std::make_unique<CompactLiftSystem>(*this);
@@ -136,14 +132,15 @@ VectorNd CompactLiftSystem::fullPositions(int phase, const VectorNd& q_independe
 }
 
 void CompactLiftSystem::closeExoWelds(int phase, VectorNd& q) {
-  // Newton on the nine weld rows in the nine exo coordinates, from the last
-  // closed pose (the evaluations of an interval move little between calls).
+  // Newton on the nine weld rows in the nine exo coordinates from the §7.7
+  // guess of the human pose: always the same start, so that the closed pose is
+  // a function of the human pose (a start from the last closed pose would make
+  // it depend on the order of evaluations, and could pick another branch).
   Model& model = full_.model().mutableModel();
   ConstraintSet& cs = const_cast<ConstraintSet&>(full_.phaseConstraints(phase).set);
   const std::vector<int>& rows = exo_rows_[static_cast<size_t>(phase)];
   const Eigen::Index ne = static_cast<Eigen::Index>(exo_.size());
-  for (Eigen::Index k = 0; k < ne; ++k)
-    q[exo_[static_cast<size_t>(k)]] = last_exo_q_[k];
+  q = full_.model().exoGuess(q);
   VectorNd err = VectorNd::Zero(cs.size());
   MatrixNd Ge(ne, ne);
   double residual = 0.;
@@ -156,11 +153,7 @@ void CompactLiftSystem::closeExoWelds(int phase, VectorNd& q) {
       residual = std::max(residual, std::fabs(err[r]));
     if (!std::isfinite(residual)) break;
     // One more step after 1e-13 reaches the round-off floor (quadratic convergence).
-    if (residual < 1e-13 && ++converged_steps > 1) {
-      for (Eigen::Index k = 0; k < ne; ++k)
-        last_exo_q_[k] = q[exo_[static_cast<size_t>(k)]];
-      return;
-    }
+    if (residual < 1e-13 && ++converged_steps > 1) return;
     CalcConstraintsJacobian(model, q, cs, G_, false);
     VectorNd e(ne);
     for (Eigen::Index r = 0; r < ne; ++r) {

@@ -27,17 +27,22 @@ struct SlsqpContext {
   std::vector<int> equality_rows, upper_rows, lower_rows;  // g = gl; g <= gu; gl <= g
   VectorNd x, gradient, g, jacobian;
   double f = 0.;
-  bool evaluated = false;
+  bool evaluated = false, have_derivatives = false;
   std::chrono::steady_clock::time_point start;
   int objective_calls = 0;
 
-  void update(unsigned n, const double* point) {
+  /// Evaluates the problem at `point` unless it is the last point (with
+  /// derivatives when asked: NLopt asks for none at line-search trial points).
+  void update(unsigned n, const double* point, bool derivatives) {
     const Eigen::Map<const VectorNd> p(point, n);
-    if (evaluated && p == x) return;
+    if (evaluated && p == x && (have_derivatives || !derivatives)) return;
     x = p;
-    problem->evaluate(x, f, gradient, g, jacobian);
+    if (derivatives)
+      problem->evaluate(x, f, gradient, g, jacobian);
+    else
+      problem->evaluateValues(x, f, g);
     ++result->evaluations;
-    evaluated = true;
+    evaluated = true, have_derivatives = derivatives;
   }
   /// Writes the constraint rows `which` (sign +1: g - bound, -1: bound - g) and their gradients.
   void rowsOut(const std::vector<int>& which, const VectorNd& bound, double sign, unsigned n,
@@ -64,7 +69,7 @@ struct SlsqpContext {
 
 double objective(unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<SlsqpContext*>(data);
-  c->update(n, x);
+  c->update(n, x, grad != nullptr);
   if (grad)
     for (unsigned i = 0; i < n; ++i)
       grad[i] = c->gradient[i];
@@ -90,14 +95,14 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
 
 void equalities(unsigned m, double* out, unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<SlsqpContext*>(data);
-  c->update(n, x);
+  c->update(n, x, grad != nullptr);
   (void)m;
   c->rowsOut(c->equality_rows, c->g_lower, 1., n, out, grad);
 }
 
 void inequalities(unsigned m, double* out, unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<SlsqpContext*>(data);
-  c->update(n, x);
+  c->update(n, x, grad != nullptr);
   const size_t upper = c->upper_rows.size();
   c->rowsOut(c->upper_rows, c->g_upper, 1., n, out, grad);
   c->rowsOut(c->lower_rows, c->g_lower, -1., n, out + upper, grad ? grad + upper * n : nullptr);

@@ -7,7 +7,8 @@
 //    is welded to the hand in phase 3 (its pose follows from the hand's);
 //  - the two lumbar joints move together: q_L2 = q_L1 + (their start offset);
 //  - the exoskeleton's nine coordinates are held by its nine weld rows: they
-//    follow from the human pose (a Newton solve of the welds).
+//    follow from the human pose (a Newton solve of the welds from the §7.7
+//    guess of that pose).
 // The state is the eight independent joint angles (hip, knee, ankle, lumbar 1,
 // neck, shoulder, elbow, wrist) and their rates: 16 instead of 30 (human-only)
 // or 48 (with exo). Every evaluation reconstructs the full state of the phase
@@ -100,7 +101,6 @@ class CompactLiftSystem : public ocp::ShootingSystem {
   Vector3d heel_;                             ///< world heel position (m)
   std::vector<int> exo_;                      ///< exo coordinates (all dependent)
   std::array<std::vector<int>, 3> exo_rows_;  ///< per phase: the nine weld rows
-  VectorNd last_exo_q_;                       ///< Newton's start: the last closed exo pose
   MatrixNd G_;                                // constraint Jacobian work array
 };
 
