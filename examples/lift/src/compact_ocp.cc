@@ -53,35 +53,19 @@ CompactLiftSystem::CompactLiftSystem(Case which, const std::array<int, 3>& inter
     else
       rows.insert(rows.end(), {r.hand_weld, r.hand_weld + 1, r.hand_weld + 2});
     rows.push_back(r.lumbar_coupling);
+    std::vector<int>& welds = exo_rows_[static_cast<size_t>(p)];
     if (lift.hasExo())
       for (int weld : r.exo_weld)
-        rows.insert(rows.end(), {weld, weld + 1, weld + 2});
+        welds.insert(welds.end(), {weld, weld + 1, weld + 2});
+    rows.insert(rows.end(), welds.begin(), welds.end());
   }
   start_q_ = lift.startPose();
-  for (int p = 0; p < 3; ++p)
-    for (int weld : full_.phaseConstraints(p).rows.exo_weld)
-      if (weld >= 0)
-        exo_rows_[static_cast<size_t>(p)].insert(exo_rows_[static_cast<size_t>(p)].end(),
-                                                 {weld, weld + 1, weld + 2});
   lumbar_offset_ = start_q_[c.lumbar2] - start_q_[c.lumbar1];
   Model& model = full_.model().mutableModel();
   UpdateKinematicsCustom(model, &start_q_, nullptr, nullptr);
   foot_angle_ = worldPitch(model, start_q_, lift.foot);
   heel_ = CalcBodyToBaseCoordinates(model, start_q_, lift.foot, points::heel, false);
 }
-
-CompactLiftSystem::CompactLiftSystem(const CompactLiftSystem& other)
-    : ocp::ShootingSystem(other),
-      full_(other.full_),
-      independent_(other.independent_),
-      dependent_(other.dependent_),
-      eliminated_rows_(other.eliminated_rows_),
-      start_q_(other.start_q_),
-      lumbar_offset_(other.lumbar_offset_),
-      foot_angle_(other.foot_angle_),
-      heel_(other.heel_),
-      exo_(other.exo_),
-      exo_rows_(other.exo_rows_) {}
 
 std::unique_ptr<ocp::ShootingSystem> CompactLiftSystem::clone() const {
   return std::make_unique<CompactLiftSystem>(*this);

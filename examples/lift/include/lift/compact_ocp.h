@@ -38,7 +38,8 @@ class CompactLiftSystem : public ocp::ShootingSystem {
  public:
   CompactLiftSystem(Case which, const std::array<int, 3>& intervals,
                     LiftFormulation formulation = LiftFormulation());
-  CompactLiftSystem(const CompactLiftSystem& other);
+  /// Member-wise: the full system's copy builds its own constraint sets.
+  CompactLiftSystem(const CompactLiftSystem& other) = default;
   std::unique_ptr<ocp::ShootingSystem> clone() const override;
 
   int stateSize() const override { return 2 * static_cast<int>(independent_.size()); }
