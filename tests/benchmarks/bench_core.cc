@@ -12,6 +12,7 @@
 #include <rbdl/tpl/DynamicsTpl.h>
 
 #include <algorithm>
+#include <iomanip>
 #include <ctime>
 #include <iostream>
 #include <map>
@@ -117,45 +118,48 @@ enum Algorithm {
   kABADerivatives
 };
 
+/// One call of `algorithm` on state i of the fixture (Data form unless named otherwise).
+void callAlgorithm(Fixture& f, Algorithm algorithm, size_t i) {
+  const Model& model = f.model;
+  switch (algorithm) {
+    case kABA:
+      ForwardDynamics(model, f.data, f.q[i], f.qd[i], f.tau[i], f.out);
+      break;
+    case kRNEA:
+      InverseDynamics(model, f.data, f.q[i], f.qd[i], f.tau[i], f.out);
+      break;
+    case kCRBA:
+      CompositeRigidBodyAlgorithm(model, f.data, f.q[i], f.H);
+      break;
+    case kNLE:
+      NonlinearEffects(model, f.data, f.q[i], f.qd[i], f.out);
+      break;
+    case kJacobian:
+      CalcPointJacobian(model, f.data, f.q[i], f.tip, Vector3d(0.1, 0.2, 0.3), f.G);
+      break;
+    case kABAModelState:
+      ForwardDynamics(f.model, f.q[i], f.qd[i], f.tau[i], f.out);
+      break;
+    case kRNEADerivatives:
+      InverseDynamicsDerivatives(model, f.data, f.q[i], f.qd[i], f.tau[i], f.d_dq, f.d_dqd);
+      break;
+    case kABADerivatives:
+      ForwardDynamicsDerivatives(model, f.data, f.q[i], f.qd[i], f.tau[i], f.out, f.d_dq, f.d_dqd,
+                                 f.d_dtau);
+      break;
+  }
+  benchmark::DoNotOptimize(f.d_dq.data());
+  benchmark::DoNotOptimize(f.out.data());
+  benchmark::DoNotOptimize(f.H.data());
+  benchmark::ClobberMemory();
+}
+
 void run(benchmark::State& state, const std::string& model_name, Algorithm algorithm) {
   Fixture& f = fixture(model_name);
-  const Model& model = f.model;
   size_t k = 0;
-  for (auto _ : state) {
-    const size_t i = k++ % f.q.size();
-    switch (algorithm) {
-      case kABA:
-        ForwardDynamics(model, f.data, f.q[i], f.qd[i], f.tau[i], f.out);
-        break;
-      case kRNEA:
-        InverseDynamics(model, f.data, f.q[i], f.qd[i], f.tau[i], f.out);
-        break;
-      case kCRBA:
-        CompositeRigidBodyAlgorithm(model, f.data, f.q[i], f.H);
-        break;
-      case kNLE:
-        NonlinearEffects(model, f.data, f.q[i], f.qd[i], f.out);
-        break;
-      case kJacobian:
-        CalcPointJacobian(model, f.data, f.q[i], f.tip, Vector3d(0.1, 0.2, 0.3), f.G);
-        break;
-      case kABAModelState:
-        ForwardDynamics(f.model, f.q[i], f.qd[i], f.tau[i], f.out);
-        break;
-      case kRNEADerivatives:
-        InverseDynamicsDerivatives(model, f.data, f.q[i], f.qd[i], f.tau[i], f.d_dq, f.d_dqd);
-        break;
-      case kABADerivatives:
-        ForwardDynamicsDerivatives(model, f.data, f.q[i], f.qd[i], f.tau[i], f.out, f.d_dq, f.d_dqd,
-                                   f.d_dtau);
-        break;
-    }
-    benchmark::DoNotOptimize(f.d_dq.data());
-    benchmark::DoNotOptimize(f.out.data());
-    benchmark::DoNotOptimize(f.H.data());
-    benchmark::ClobberMemory();
-  }
-  state.counters["dof"] = model.qdot_size;
+  for (auto _ : state)
+    callAlgorithm(f, algorithm, k++ % f.q.size());
+  state.counters["dof"] = f.model.qdot_size;
 }
 
 void registerAll() {
@@ -391,6 +395,52 @@ void reportRbdlFormOverhead() {
   }
 }
 
+/// ABA, RNEA and CRBA timed as the peers' reference figures of
+/// ../shared/README.md were: thread CPU time per call of one sweep over the
+/// 1000 seeded states, median of 15 sweeps, best of 10 rounds; printed next
+/// to those figures (ns) with the ratio to the faster peer.
+void reportPeerMethodTimes() {
+#ifdef SINEW_BENCH_URDF
+  struct PeerFigures {
+    const char* robot;
+    double rbdl[3], pinocchio[3];  // ABA, RNEA, CRBA (ns)
+  };
+  const PeerFigures peers[] = {{"panda", {1311, 532, 613}, {1784, 821, 438}},
+                               {"planar_human12", {2368, 932, 1185}, {3127, 1413, 771}},
+                               {"solo12", {2838, 1071, 1280}, {3729, 1564, 825}},
+                               {"anymal_c", {3423, 1613, 1489}, {3893, 1640, 833}}};
+  const Algorithm algorithms[3] = {kABA, kRNEA, kCRBA};
+  const char* algorithm_names[3] = {"ABA", "RNEA", "CRBA"};
+  std::cout << "peer method (thread CPU time per call, median of 15 sweeps of 1000 states, best of "
+               "10 rounds), ns: Sinew | RBDL 3.3.1 | Pinocchio 3.7 | Sinew / faster peer"
+            << std::endl;
+  for (const PeerFigures& peer : peers) {
+    Model probe;
+    if (!loadSharedModel(peer.robot, probe)) continue;
+    Fixture& f = fixture(std::string("urdf:") + peer.robot);
+    for (int a = 0; a < 3; ++a) {
+      double best = 1e300;
+      for (int round = 0; round < 10; ++round) {
+        std::vector<double> sweeps;
+        for (int sweep = 0; sweep < 15; ++sweep) {
+          const double start = threadSeconds();
+          for (size_t i = 0; i < f.q.size(); ++i)
+            callAlgorithm(f, algorithms[a], i);
+          sweeps.push_back((threadSeconds() - start) / static_cast<double>(f.q.size()));
+        }
+        std::sort(sweeps.begin(), sweeps.end());
+        best = std::min(best, sweeps[sweeps.size() / 2]);
+      }
+      const double ns = 1e9 * best;
+      std::cout << "  " << peer.robot << " " << algorithm_names[a] << ": " << std::fixed
+                << std::setprecision(0) << ns << " | " << peer.rbdl[a] << " | " << peer.pinocchio[a]
+                << " | " << std::setprecision(2) << ns / std::min(peer.rbdl[a], peer.pinocchio[a])
+                << std::defaultfloat << std::setprecision(6) << std::endl;
+    }
+  }
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -401,6 +451,7 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
   reportCheckOverhead();
   reportRbdlFormOverhead();
+  reportPeerMethodTimes();
   reportConstrainedSolvers();
   return 0;
 }

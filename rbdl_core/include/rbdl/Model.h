@@ -93,8 +93,13 @@ struct DataTpl {
 
   /// Body forces of the recursive Newton-Euler algorithm (body coordinates).
   std::vector<SpatialVector> f;
-  /// Composite rigid-body inertias of the subtrees (CRBA, body coordinates).
+  /// Composite rigid-body inertias of the subtrees, body coordinates (RBDL's
+  /// member; Sinew's CRBA works in base coordinates, Ic_base, and leaves it).
   std::vector<SpatialRigidBodyInertia> Ic;
+  /// CRBA: composite rigid-body inertias of the subtrees in base coordinates.
+  std::vector<SpatialRigidBodyInertia> Ic_base;
+  /// CRBA: motion subspace of every DoF in base coordinates (6 x qdot_size).
+  Eigen::Matrix<T, 6, Eigen::Dynamic> S_base;
   /// Composite momenta (RBDL's member; sized, not used by the algorithms).
   std::vector<SpatialVector> hc, hdotc;
   /// @var hdotc

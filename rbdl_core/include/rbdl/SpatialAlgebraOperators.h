@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <type_traits>
 
 #include "rbdl/rbdl_eigenmath.h"
 
@@ -176,20 +177,52 @@ struct SpatialTransformTpl {
 
   /// Transforms a motion vector: X * v.
   SVec apply(const SVec& v_sp) const {
-    const Vec3 w = v_sp.template head<3>();
-    const Vec3 v_rxw = v_sp.template tail<3>() - r.cross(w);
+    if constexpr (!std::is_floating_point<S>::value) {
+      // AD scalars: Eigen's products evaluate each term to S, which keeps the
+      // derivative vectors of constant (size 0) and variable terms coherent.
+      const Vec3 w = v_sp.template head<3>();
+      const Vec3 v_rxw = v_sp.template tail<3>() - r.cross(w);
+      SVec result;
+      result.template head<3>() = E * w;
+      result.template tail<3>() = E * v_rxw;
+      return result;
+    }
+    // [E w; E (v - r x w)] (Featherstone Table 2.2), written out: Eigen's
+    // packet code for 3-vectors spends more instructions on shuffles than on
+    // the 24 products.
+    const S w0 = v_sp[0], w1 = v_sp[1], w2 = v_sp[2];
+    const S l0 = v_sp[3] - (r[1] * w2 - r[2] * w1);
+    const S l1 = v_sp[4] - (r[2] * w0 - r[0] * w2);
+    const S l2 = v_sp[5] - (r[0] * w1 - r[1] * w0);
     SVec result;
-    result.template head<3>().noalias() = E * w;
-    result.template tail<3>().noalias() = E * v_rxw;
+    result[0] = E(0, 0) * w0 + E(0, 1) * w1 + E(0, 2) * w2;
+    result[1] = E(1, 0) * w0 + E(1, 1) * w1 + E(1, 2) * w2;
+    result[2] = E(2, 0) * w0 + E(2, 1) * w1 + E(2, 2) * w2;
+    result[3] = E(0, 0) * l0 + E(0, 1) * l1 + E(0, 2) * l2;
+    result[4] = E(1, 0) * l0 + E(1, 1) * l1 + E(1, 2) * l2;
+    result[5] = E(2, 0) * l0 + E(2, 1) * l1 + E(2, 2) * l2;
     return result;
   }
 
   /// Transforms a force vector backwards: X^T * f.
   SVec applyTranspose(const SVec& f_sp) const {
+    if constexpr (!std::is_floating_point<S>::value) {  // see apply()
+      SVec result;
+      const Vec3 E_T_f = E.transpose() * f_sp.template tail<3>();
+      result.template head<3>() = E.transpose() * f_sp.template head<3>() + r.cross(E_T_f);
+      result.template tail<3>() = E_T_f;
+      return result;
+    }
+    // [E^T n + r x E^T f; E^T f], written out like apply().
+    const S n0 = f_sp[0], n1 = f_sp[1], n2 = f_sp[2];
+    const S f0 = f_sp[3], f1 = f_sp[4], f2 = f_sp[5];
     SVec result;
-    const Vec3 E_T_f = E.transpose() * f_sp.template tail<3>();
-    result.template head<3>() = E.transpose() * f_sp.template head<3>() + r.cross(E_T_f);
-    result.template tail<3>() = E_T_f;
+    result[3] = E(0, 0) * f0 + E(1, 0) * f1 + E(2, 0) * f2;
+    result[4] = E(0, 1) * f0 + E(1, 1) * f1 + E(2, 1) * f2;
+    result[5] = E(0, 2) * f0 + E(1, 2) * f1 + E(2, 2) * f2;
+    result[0] = E(0, 0) * n0 + E(1, 0) * n1 + E(2, 0) * n2 + (r[1] * result[5] - r[2] * result[4]);
+    result[1] = E(0, 1) * n0 + E(1, 1) * n1 + E(2, 1) * n2 + (r[2] * result[3] - r[0] * result[5]);
+    result[2] = E(0, 2) * n0 + E(1, 2) * n1 + E(2, 2) * n2 + (r[0] * result[4] - r[1] * result[3]);
     return result;
   }
 
@@ -405,27 +438,81 @@ inline SpatialVector crossf(const SpatialVector& v1, const SpatialVector& v2) {
   return crossfTpl<double>(v1, v2);
 }
 
-/// X^T IA X for a symmetric 6x6 articulated inertia IA = [A B; B^T C] without
-/// forming 6x6 products: with primed blocks rotated by E and rx = r x,
+/// X^T IA X for a symmetric 6x6 articulated inertia IA = [A B; B^T C]
+/// (the IA_lambda update of Featherstone Table 7.1), added to IA_parent, without 6x6
+/// products: with primed blocks rotated by E (A' = E^T A E, ...) and rx = r x,
 /// A'' = A' - B' rx - (B' rx)^T - rx C' rx, B'' = B' + rx C', C'' = C'.
+/// A' and C' are symmetric, so only their lower triangles are formed.
 template <typename S>
 inline void TransformArticulatedInertiaToParent(const SpatialTransformTpl<S>& X,
                                                 const Eigen::Matrix<S, 6, 6>& IA,
                                                 Eigen::Matrix<S, 6, 6>& IA_parent) {
   typedef Eigen::Matrix<S, 3, 3> Mat3;
-  const Mat3 ET = X.E.transpose();
-  const Mat3 A = ET * IA.template topLeftCorner<3, 3>() * X.E;
-  const Mat3 B = ET * IA.template topRightCorner<3, 3>() * X.E;
-  const Mat3 C = ET * IA.template bottomRightCorner<3, 3>() * X.E;
-  const Mat3 rx = VectorCrossMatrixTpl<S>(X.r);
-  const Mat3 rxC = rx * C;
-  const Mat3 Brx = B * rx;
-  const Mat3 A_new = A - Brx - Brx.transpose() - rxC * rx;
-  const Mat3 B_new = B + rxC;
-  IA_parent.template topLeftCorner<3, 3>() += A_new;
-  IA_parent.template topRightCorner<3, 3>() += B_new;
-  IA_parent.template bottomLeftCorner<3, 3>() += B_new.transpose();
-  IA_parent.template bottomRightCorner<3, 3>() += C;
+  if constexpr (!std::is_floating_point<S>::value) {  // AD scalars: see SpatialTransformTpl::apply
+    const Mat3 ET = X.E.transpose();
+    const Mat3 A = ET * IA.template topLeftCorner<3, 3>() * X.E;
+    const Mat3 B = ET * IA.template topRightCorner<3, 3>() * X.E;
+    const Mat3 C = ET * IA.template bottomRightCorner<3, 3>() * X.E;
+    const Mat3 rx = VectorCrossMatrixTpl<S>(X.r);
+    const Mat3 rxC = rx * C;
+    const Mat3 Brx = B * rx;
+    const Mat3 B_new = B + rxC;
+    IA_parent.template topLeftCorner<3, 3>() += A - Brx - Brx.transpose() - rxC * rx;
+    IA_parent.template topRightCorner<3, 3>() += B_new;
+    IA_parent.template bottomLeftCorner<3, 3>() += B_new.transpose();
+    IA_parent.template bottomRightCorner<3, 3>() += C;
+    return;
+  }
+  const Mat3& E = X.E;
+  const S r0 = X.r[0], r1 = X.r[1], r2 = X.r[2];
+  // E^T M E of the block M of IA at (row, col); lower triangle only when symmetric.
+  auto rotateBlock = [&](int row, int col, bool symmetric) {
+    Mat3 ME, rotated;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        ME(i, j) = IA(row + i, col) * E(0, j) + IA(row + i, col + 1) * E(1, j) +
+                   IA(row + i, col + 2) * E(2, j);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < (symmetric ? i + 1 : 3); ++j)
+        rotated(i, j) = E(0, i) * ME(0, j) + E(1, i) * ME(1, j) + E(2, i) * ME(2, j);
+    return rotated;
+  };
+  const Mat3 A = rotateBlock(0, 0, true);
+  const Mat3 B = rotateBlock(0, 3, false);
+  Mat3 C = rotateBlock(3, 3, true);
+  C(0, 1) = C(1, 0);
+  C(0, 2) = C(2, 0);
+  C(1, 2) = C(2, 1);
+  // D = rx C' column by column; K = B' rx and L = D rx row by row, using
+  // m^T rx = -(r x m)^T for a row m.
+  Mat3 D, K, L;
+  for (int j = 0; j < 3; ++j) {
+    D(0, j) = r1 * C(2, j) - r2 * C(1, j);
+    D(1, j) = r2 * C(0, j) - r0 * C(2, j);
+    D(2, j) = r0 * C(1, j) - r1 * C(0, j);
+  }
+  for (int i = 0; i < 3; ++i) {
+    K(i, 0) = r2 * B(i, 1) - r1 * B(i, 2);
+    K(i, 1) = r0 * B(i, 2) - r2 * B(i, 0);
+    K(i, 2) = r1 * B(i, 0) - r0 * B(i, 1);
+    L(i, 0) = r2 * D(i, 1) - r1 * D(i, 2);
+    L(i, 1) = r0 * D(i, 2) - r2 * D(i, 0);
+    L(i, 2) = r1 * D(i, 0) - r0 * D(i, 1);
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j <= i; ++j) {
+      const S a = A(i, j) - K(i, j) - K(j, i) - L(i, j);
+      IA_parent(i, j) += a;
+      if (j != i) IA_parent(j, i) += a;
+      IA_parent(3 + i, 3 + j) += C(i, j);
+      if (j != i) IA_parent(3 + j, 3 + i) += C(i, j);
+    }
+    for (int j = 0; j < 3; ++j) {
+      const S b = B(i, j) + D(i, j);
+      IA_parent(i, 3 + j) += b;
+      IA_parent(3 + j, i) += b;
+    }
+  }
 }
 
 }  // namespace Math

@@ -28,28 +28,6 @@ inline void visitMotionSubspace(const Model& model, const DataTpl<T>& data, unsi
   }
 }
 
-/// Index (0, 1, 2) of the coordinate axis of a RevoluteX/Y/Z joint, whose
-/// motion subspace is that unit rotation axis; -1 for every other joint.
-inline int unitRotationAxis(const Joint& joint) {
-  switch (joint.mJointType) {
-    case JointTypeRevoluteX:
-      return 0;
-    case JointTypeRevoluteY:
-      return 1;
-    case JointTypeRevoluteZ:
-      return 2;
-    default:
-      return -1;
-  }
-}
-
-/// X^T F, column by column, for a 6 x k force matrix.
-template <typename T, typename Mat>
-inline void applyTransposeColumns(const Math::SpatialTransformTpl<T>& X, Mat& F) {
-  for (Eigen::Index k = 0; k < F.cols(); ++k)
-    F.col(k) = X.applyTranspose(Eigen::Matrix<T, 6, 1>(F.col(k)));
-}
-
 /// Spatial acceleration standing in for gravity at the root (Featherstone section 5.3).
 template <typename T>
 inline Math::SpatialVectorTpl<T> rootAccelerationFromGravity(const Model& model) {
@@ -66,12 +44,8 @@ void rneaForwardPass(const Model& model, DataTpl<T>& data, const Math::VectorNTp
   data.a[0] = rootAccelerationFromGravity<T>(model);
   const unsigned int n = static_cast<unsigned int>(model.mBodies.size());
   for (unsigned int i = 1; i < n; ++i) {
-    jcalc(model, data, i, Q, QDot);
-    const unsigned int lambda = model.lambda[i];
-    data.X_base[i] = lambda != 0 ? data.X_lambda[i] * data.X_base[lambda] : data.X_lambda[i];
-    data.v[i] = data.X_lambda[i].apply(data.v[lambda]) + data.v_J[i];
-    data.c[i] = data.c_J[i] + Math::crossmTpl<T>(data.v[i], data.v_J[i]);
-    data.a[i] = data.X_lambda[i].apply(data.a[lambda]) + data.c[i];
+    forwardVelocityStep(model, data, i, Q, QDot);
+    data.a[i] = data.X_lambda[i].apply(data.a[model.lambda[i]]) + data.c[i];
     const int axis = unitRotationAxis(model.mJoints[i]);
     if (QDDot && axis >= 0) {
       data.a[i][axis] += (*QDDot)[model.mJoints[i].q_index];
@@ -244,107 +218,23 @@ void NonlinearEffects(const Model& model, DataTpl<T>& data, const Math::VectorNT
 
 namespace Internal {
 
-/// I [e_k; 0] for the unit rotation axis e_k (k = 0, 1, 2): column k of the
-/// 6x6 inertia matrix, read off without a product.
+/// Column(s) q_index.. of data.S_base: the motion subspace of joint i in base
+/// coordinates, X_base^-1 S_i. A RevoluteX/Y/Z axis e_k becomes
+/// [w; r x w] with w = E^T e_k, row k of E.
 template <typename T>
-inline Math::SpatialVectorTpl<T> inertiaTimesRotationAxis(
-    const Math::SpatialRigidBodyInertiaTpl<T>& I, int k) {
-  Math::SpatialVectorTpl<T> f;
-  if (k == 0) {
-    f << I.Ixx, I.Iyx, I.Izx, T(0), -I.h[2], I.h[1];
-  } else if (k == 1) {
-    f << I.Iyx, I.Iyy, I.Izy, I.h[2], T(0), -I.h[0];
-  } else {
-    f << I.Izx, I.Izy, I.Izz, -I.h[1], I.h[0], T(0);
-  }
-  return f;
-}
-
-/// m.block<R, C>(row, col) when both sizes are known at compile time,
-/// m.block(row, col, rows, cols) otherwise.
-template <int R, int C, typename M>
-inline auto fixedBlock(M& m, Eigen::Index row, Eigen::Index col, Eigen::Index rows,
-                       Eigen::Index cols) {
-  if constexpr (R == Eigen::Dynamic || C == Eigen::Dynamic) {
-    return m.block(row, col, rows, cols);
-  } else {
-    (void)rows;
-    (void)cols;
-    return m.template block<R, C>(row, col);
-  }
-}
-
-/// Writes S_j^T F (S_j the motion subspace of joint j) into H at (row, col)
-/// and, when `mirror`, its transpose at (col, row). Unit axes and the
-/// spherical and translation joints select rows of F instead of multiplying.
-template <typename T, typename FMat>
-inline void writeSubspaceProjection(const Model& model, const DataTpl<T>& data, unsigned int j,
-                                    const FMat& F, Math::MatrixNTpl<T>& H, unsigned int row,
-                                    unsigned int col, bool mirror) {
-  constexpr int C = FMat::ColsAtCompileTime;
-  const Joint& joint = model.mJoints[j];
-  if (joint.mJointType != JointTypeCustom && joint.mDoFCount == 1) {
-    auto block = fixedBlock<1, C>(H, row, col, 1, F.cols());
-    const int axis = unitRotationAxis(joint);
-    if (axis >= 0)
-      block = F.row(axis);
-    else
-      block.noalias() = data.S[j].transpose() * F;
-    if (mirror) fixedBlock<C, 1>(H, col, row, F.cols(), 1) = block.transpose();
-  } else if (joint.mJointType != JointTypeCustom && joint.mDoFCount == 3) {
-    auto block = fixedBlock<3, C>(H, row, col, 3, F.cols());
-    if (joint.mJointType == JointTypeSpherical)
-      block = F.template topRows<3>();
-    else if (joint.mJointType == JointTypeTranslationXYZ)
-      block = F.template bottomRows<3>();
-    else
-      block.noalias() = data.multdof3_S[j].transpose() * F;
-    if (mirror) fixedBlock<C, 3>(H, col, row, F.cols(), 3) = block.transpose();
-  } else {
-    visitMotionSubspace(model, data, j, [&](const auto& Sj) {
-      H.block(row, col, Sj.cols(), F.cols()).noalias() = Sj.transpose() * F;
-      if (mirror)
-        H.block(col, row, F.cols(), Sj.cols()) = H.block(row, col, Sj.cols(), F.cols()).transpose();
-    });
-  }
-}
-
-/// The columns of joint i in H (inner loop of Featherstone Table 6.2): with
-/// F = Ic_i S_i on entry, H_ii = S_i^T F; F is then carried to each ancestor
-/// j by X^T (6-vector transforms) and H_ji = S_j^T F, H_ij = H_ji^T.
-template <typename T, typename FMat>
-inline void crbaJointColumns(const Model& model, const DataTpl<T>& data, unsigned int i, FMat& F,
-                             Math::MatrixNTpl<T>& H) {
+inline void writeBaseMotionSubspace(const Model& model, DataTpl<T>& data, unsigned int i) {
   const unsigned int qi = model.mJoints[i].q_index;
-  constexpr int C = FMat::ColsAtCompileTime;
-  const int axis_i = unitRotationAxis(model.mJoints[i]);
-  if (C == 1 && axis_i >= 0)
-    H(qi, qi) = F(axis_i, 0);
-  else
-    writeSubspaceProjection(model, data, i, F, H, qi, qi, false);
-  unsigned int j = i;
-  while (model.lambda[j] != 0) {
-    if constexpr (C == 1)
-      F = data.X_lambda[j].applyTranspose(F);
-    else
-      applyTransposeColumns(data.X_lambda[j], F);
-    j = model.lambda[j];
-    const Joint& ancestor = model.mJoints[j];
-    const int axis = unitRotationAxis(ancestor);
-    const unsigned int qj = ancestor.q_index;
-    if (axis >= 0) {  // the common cases, kept inline: H_ji are rows of F
-      fixedBlock<1, C>(H, qj, qi, 1, F.cols()) = F.row(axis);
-      fixedBlock<C, 1>(H, qi, qj, F.cols(), 1) = F.row(axis).transpose();
-    } else if (C == 1 && ancestor.mJointType == JointTypeSpherical) {
-      for (int k = 0; k < 3; ++k)
-        H(qj + k, qi) = H(qi, qj + k) = F(k, 0);
-    } else if (C == 1 && ancestor.mJointType == JointTypeTranslationXYZ) {
-      for (int k = 0; k < 3; ++k)
-        H(qj + k, qi) = H(qi, qj + k) = F(3 + k, 0);
-    } else {
-      writeSubspaceProjection(model, data, j, F, H, qj, qi, true);
-    }
+  const Math::SpatialTransformTpl<T>& X = data.X_base[i];
+  const int axis = unitRotationAxis(model.mJoints[i]);
+  if (axis >= 0) {
+    const Math::Vector3Tpl<T> w = X.E.row(axis).transpose();
+    data.S_base.col(qi) << w, X.r.cross(w);
+    return;
   }
+  visitMotionSubspace(model, data, i, [&](const auto& S) {
+    for (Eigen::Index k = 0; k < S.cols(); ++k)
+      data.S_base.col(qi + k) = inverseApply<T>(X, Math::SpatialVectorTpl<T>(S.col(k)));
+  });
 }
 
 }  // namespace Internal
@@ -355,41 +245,38 @@ void CompositeRigidBodyAlgorithm(const Model& model, DataTpl<T>& data, const Mat
   const char* fn = "CompositeRigidBodyAlgorithm";
   Internal::checkMatrixSize(fn, "H", H, model.qdot_size, model.qdot_size,
                             "model.qdot_size x model.qdot_size");
+  if (update_kinematics) Internal::checkQ(fn, model, Q);
   const unsigned int n = static_cast<unsigned int>(model.mBodies.size());
-  if (update_kinematics) {
-    Internal::checkQ(fn, model, Q);
-    for (unsigned int i = 1; i < n; ++i)
-      jcalc_X_lambda_S(model, data, i, Q);
+  // Featherstone Table 6.2 in base coordinates (as Pinocchio's CRBA): there
+  // every transform to the parent is the identity, so the composite inertia
+  // needs one transform per body and H_ji = S_j . (Ic_i S_i) are independent
+  // dot products instead of a chain of transforms up the tree.
+  for (unsigned int i = 1; i < n; ++i) {
+    if (update_kinematics) jcalc_X_lambda_S(model, data, i, Q);
+    const unsigned int lambda = model.lambda[i];
+    data.X_base[i] = lambda != 0 ? data.X_lambda[i] * data.X_base[lambda] : data.X_lambda[i];
+    data.Ic_base[i] = data.X_base[i].applyTranspose(Internal::castScalar<T>(model.I[i]));
+    Internal::writeBaseMotionSubspace(model, data, i);
   }
-  for (unsigned int i = 1; i < n; ++i)
-    data.Ic[i] = Internal::castScalar<T>(model.I[i]);
-  // Featherstone Table 6.2; children have larger ids, so Ic[i] is complete
-  // when i is reached. F = Ic S is carried up the chain as 6-vectors.
+  // Children have larger ids, so Ic_base[i] holds the whole subtree when i is
+  // reached. lambda_q (1-based) walks from a DoF through its joint's earlier
+  // DoFs to the root: the rows of H that are non-zero in that column.
   for (unsigned int i = n - 1; i > 0; --i) {
     const Joint& joint = model.mJoints[i];
-    const Math::SpatialRigidBodyInertiaTpl<T>& Ic = data.Ic[i];
-    if (joint.mJointType != JointTypeCustom && joint.mDoFCount == 1) {
-      const int axis = Internal::unitRotationAxis(joint);
-      Math::SpatialVectorTpl<T> F =
-          axis >= 0 ? Internal::inertiaTimesRotationAxis(Ic, axis) : Ic * data.S[i];
-      Internal::crbaJointColumns(model, data, i, F, H);
-    } else if (joint.mJointType != JointTypeCustom && joint.mDoFCount == 3) {
-      Eigen::Matrix<T, 6, 3> F;
-      for (int k = 0; k < 3; ++k)
-        F.col(k) = joint.mJointType == JointTypeSpherical
-                       ? Internal::inertiaTimesRotationAxis(Ic, k)
-                       : Math::SpatialVectorTpl<T>(Ic * data.multdof3_S[i].col(k));
-      Internal::crbaJointColumns(model, data, i, F, H);
-    } else {
-      Internal::visitMotionSubspace(model, data, i, [&](const auto& Si) {
-        Internal::Matrix6C<T, Eigen::Dynamic> F(6, Si.cols());
-        for (Eigen::Index k = 0; k < Si.cols(); ++k)
-          F.col(k) = Ic * Math::SpatialVectorTpl<T>(Si.col(k));
-        Internal::crbaJointColumns(model, data, i, F, H);
-      });
+    const unsigned int dof_count = joint.mJointType == JointTypeCustom
+                                       ? model.mCustomJoints[joint.custom_joint_index]->mDoFCount
+                                       : joint.mDoFCount;
+    for (unsigned int col = joint.q_index; col < joint.q_index + dof_count; ++col) {
+      const Math::SpatialVectorTpl<T> F =
+          data.Ic_base[i] * Math::SpatialVectorTpl<T>(data.S_base.col(col));
+      for (unsigned int row = col + 1; row != 0; row = model.lambda_q[row]) {
+        const T h = data.S_base.col(row - 1).dot(F);
+        H(row - 1, col) = h;
+        H(col, row - 1) = h;
+      }
     }
     const unsigned int lambda = model.lambda[i];
-    if (lambda != 0) data.Ic[lambda] += data.X_lambda[i].applyTranspose(data.Ic[i]);
+    if (lambda != 0) data.Ic_base[lambda] += data.Ic_base[i];
   }
 }
 
@@ -406,11 +293,7 @@ void forwardDynamicsUnchecked(const Model& model, DataTpl<T>& data, const Math::
   data.v[0].setZero();
   const unsigned int n = static_cast<unsigned int>(model.mBodies.size());
   for (unsigned int i = 1; i < n; ++i) {
-    jcalc(model, data, i, Q, QDot);
-    const unsigned int lambda = model.lambda[i];
-    data.X_base[i] = lambda != 0 ? data.X_lambda[i] * data.X_base[lambda] : data.X_lambda[i];
-    data.v[i] = data.X_lambda[i].apply(data.v[lambda]) + data.v_J[i];
-    data.c[i] = data.c_J[i] + Math::crossmTpl<T>(data.v[i], data.v_J[i]);
+    forwardVelocityStep(model, data, i, Q, QDot);
     const auto& I = castScalar<T>(model.I[i]);
     I.setSpatialMatrix(data.IA[i]);
     data.pA[i] = Math::crossfTpl<T>(data.v[i], I * data.v[i]);

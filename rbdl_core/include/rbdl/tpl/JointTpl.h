@@ -33,6 +33,8 @@ void DataTpl<T>::resize(const Model& model) {
   multdof3_u.assign(n, Vector3::Zero());
   f.assign(n, zero);
   Ic.assign(n, SpatialRigidBodyInertia());
+  Ic_base.assign(n, SpatialRigidBodyInertia());
+  S_base.setZero(6, model.qdot_size);
   hc.assign(n, zero);
   hdotc.assign(n, zero);
   derivative_work.v.assign(n, zero);
@@ -84,6 +86,26 @@ inline void eulerAxes(JointType type, int axes[3]) {
   }
 }
 
+/// Index (0, 1, 2) of the coordinate axis of a RevoluteX/Y/Z joint, whose
+/// motion subspace is that unit rotation axis; -1 for every other joint.
+inline int unitRotationAxis(const Joint& joint) {
+  switch (joint.mJointType) {
+    case JointTypeRevoluteX:
+      return 0;
+    case JointTypeRevoluteY:
+      return 1;
+    case JointTypeRevoluteZ:
+      return 2;
+    default:
+      return -1;
+  }
+}
+
+/// The axis after `axis` in the cyclic order x, y, z (no division, unlike % 3).
+inline int nextAxis(int axis) {
+  return axis == 2 ? 0 : axis + 1;
+}
+
 template <typename T>
 inline Eigen::Matrix<T, 3, 1> unitAxis(int axis) {
   Eigen::Matrix<T, 3, 1> e = Eigen::Matrix<T, 3, 1>::Zero();
@@ -110,7 +132,7 @@ void jcalcImpl(const Model& model, DataTpl<T>& data, unsigned int i, const Math:
       const T s = sin(q[qi]), c = cos(q[qi]);
       // E = R_axis(q) (Featherstone eq. 2.19): identity on `axis`, a plane
       // rotation on the other two, so X_J X_T needs only 12 products of E.
-      const int b = (axis + 1) % 3, d = (axis + 2) % 3;
+      const int b = nextAxis(axis), d = nextAxis(b);
       XJ.E.setZero();
       XJ.E(axis, axis) = T(1);
       XJ.E(b, b) = c;
@@ -253,6 +275,45 @@ void jcalc_X_lambda_S(const Model& model, DataTpl<T>& data, unsigned int joint_i
                       const Math::VectorNTpl<T>& q) {
   Internal::jcalcImpl<T>(model, data, joint_id, q, nullptr);
 }
+
+namespace Internal {
+
+/// One body of a velocity-level forward pass (Featherstone Table 5.1, lines
+/// 4-6): the joint calculation, X_base_i = X_lambda_i X_base_lambda, the
+/// velocity v_i = X_lambda_i v_lambda + v_J (body coordinates, rad/s and m/s)
+/// and the bias c_i = c_J + v_i x v_J. For RevoluteX/Y/Z, v_J = e_k qdot_i and
+/// c_J = 0, so v_J adds to one entry and v_i x v_J has four non-zero entries.
+template <typename T>
+inline void forwardVelocityStep(const Model& model, DataTpl<T>& data, unsigned int i,
+                                const Math::VectorNTpl<T>& q, const Math::VectorNTpl<T>& qdot) {
+  jcalc(model, data, i, q, qdot);
+  const unsigned int lambda = model.lambda[i];
+  data.X_base[i] = lambda != 0 ? data.X_lambda[i] * data.X_base[lambda] : data.X_lambda[i];
+  // AD scalars take the general path: its products keep the derivative
+  // vectors of all six entries sized alike (see SpatialTransformTpl::apply).
+  const int axis = std::is_floating_point<T>::value ? unitRotationAxis(model.mJoints[i]) : -1;
+  if (axis < 0) {
+    data.v[i] = data.X_lambda[i].apply(data.v[lambda]) + data.v_J[i];
+    data.c[i] = data.c_J[i] + Math::crossmTpl<T>(data.v[i], data.v_J[i]);
+    return;
+  }
+  const T qd = qdot[model.mJoints[i].q_index];
+  Math::SpatialVectorTpl<T>& v = data.v[i];
+  v = data.X_lambda[i].apply(data.v[lambda]);
+  v[axis] += qd;
+  // a x e_k = (a_{k+2}) e_{k+1} - (a_{k+1}) e_{k+2}, for the angular and the linear part
+  // (eq. 2.31).
+  const int b = nextAxis(axis), d = nextAxis(b);
+  Math::SpatialVectorTpl<T>& c = data.c[i];
+  c[axis] = T(0);
+  c[b] = qd * v[d];
+  c[d] = -qd * v[b];
+  c[3 + axis] = T(0);
+  c[3 + b] = qd * v[3 + d];
+  c[3 + d] = -qd * v[3 + b];
+}
+
+}  // namespace Internal
 
 }  // namespace RigidBodyDynamics
 

@@ -89,13 +89,8 @@ void UpdateKinematicsCustom(const Model& model, DataTpl<T>& data, const Math::Ve
   }
   if (QDot) {
     data.v[0].setZero();
-    for (unsigned int i = 1; i < n; ++i) {
-      jcalc(model, data, i, *Q, *QDot);
-      const unsigned int lambda = model.lambda[i];
-      data.X_base[i] = lambda != 0 ? data.X_lambda[i] * data.X_base[lambda] : data.X_lambda[i];
-      data.v[i] = data.X_lambda[i].apply(data.v[lambda]) + data.v_J[i];
-      data.c[i] = data.c_J[i] + Math::crossmTpl<T>(data.v[i], data.v_J[i]);
-    }
+    for (unsigned int i = 1; i < n; ++i)
+      Internal::forwardVelocityStep(model, data, i, *Q, *QDot);
   }
   if (QDDot) {
     data.a[0].setZero();
