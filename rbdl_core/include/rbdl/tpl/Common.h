@@ -25,10 +25,6 @@ inline decltype(auto) castScalar(const Obj& object) {
   }
 }
 
-/// 6 x C matrix with at most 6 columns (stack storage also when C is Dynamic).
-template <typename T, int C>
-using Matrix6C = Eigen::Matrix<T, 6, C, 0, 6, (C == Eigen::Dynamic ? 6 : C)>;
-
 /// v.segment<C>(start) when C is a compile-time size, v.segment(start, n) otherwise.
 template <int C, typename V>
 inline auto fixedSegment(V&& v, Eigen::Index start, Eigen::Index n) {

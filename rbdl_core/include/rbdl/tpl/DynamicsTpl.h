@@ -263,10 +263,7 @@ void CompositeRigidBodyAlgorithm(const Model& model, DataTpl<T>& data, const Mat
   // DoFs to the root: the rows of H that are non-zero in that column.
   for (unsigned int i = n - 1; i > 0; --i) {
     const Joint& joint = model.mJoints[i];
-    const unsigned int dof_count = joint.mJointType == JointTypeCustom
-                                       ? model.mCustomJoints[joint.custom_joint_index]->mDoFCount
-                                       : joint.mDoFCount;
-    for (unsigned int col = joint.q_index; col < joint.q_index + dof_count; ++col) {
+    for (unsigned int col = joint.q_index; col < joint.q_index + joint.mDoFCount; ++col) {
       const Math::SpatialVectorTpl<T> F =
           data.Ic_base[i] * Math::SpatialVectorTpl<T>(data.S_base.col(col));
       for (unsigned int row = col + 1; row != 0; row = model.lambda_q[row]) {
