@@ -60,6 +60,12 @@ void UpdateKinematicsCustom(Model& model, const VectorNd* Q, const VectorNd* QDo
   if (Q) updateFixedBodyBaseTransforms(model);
 }
 
+void UpdateKinematicsFromBody(Model& model, unsigned int first_body, const VectorNd* Q,
+                              const VectorNd* QDot, const VectorNd* QDDot) {
+  UpdateKinematicsFromBody<double>(model, model.internalData(), first_body, Q, QDot, QDDot);
+  if (Q) updateFixedBodyBaseTransforms(model);
+}
+
 Vector3d CalcBodyToBaseCoordinates(Model& model, const VectorNd& Q, unsigned int body_id,
                                    const Vector3d& body_point_position, bool update_kinematics) {
   return CalcBodyToBaseCoordinates<double>(model, model.internalData(), Q, body_id,

@@ -176,6 +176,16 @@ TEST(BadModel, KinematicsLevelsNeedTheirPredecessors) {
   const VectorNd v = VectorNd::Zero(1);
   EXPECT_ERROR(UpdateKinematicsCustom(model, NULL, &v, NULL), Errors::RBDLInvalidParameterError,
                "QDot given without Q");
+  const VectorNd q0 = VectorNd::Zero(1);
+  EXPECT_ERROR(UpdateKinematicsFromBody(model, 0, &q0, NULL, NULL),
+               Errors::RBDLInvalidParameterError, "expected first_body in [1, 1]");
+  EXPECT_ERROR(UpdateKinematicsFromBody(model, 2, &q0, NULL, NULL),
+               Errors::RBDLInvalidParameterError, "(a movable body id), got 2");
+  EXPECT_ERROR(UpdateKinematicsFromBody(model, 1, NULL, &v, NULL),
+               Errors::RBDLInvalidParameterError, "UpdateKinematicsFromBody: QDot given without Q");
+  const VectorNd q_wrong = VectorNd::Zero(3);
+  EXPECT_ERROR(UpdateKinematicsFromBody(model, 1, &q_wrong, NULL, NULL),
+               Errors::RBDLSizeMismatchError, "UpdateKinematicsFromBody");
   EXPECT_ERROR(Utils::CalcZeroMomentPoint(model, v, v, v, NULL), Errors::RBDLInvalidParameterError,
                "zmp");
   double mass;

@@ -98,6 +98,39 @@ TEST_P(KinematicsOnTrees, BaseAndBodyCoordinatesAreInverse) {
   }
 }
 
+// UpdateKinematicsFromBody(b) after a change of body b's joint coordinates
+// gives every body the state of a full update, on every test tree (all joint
+// kinds of the random trees, fixed bodies, floating bases).
+TEST_P(KinematicsOnTrees, UpdateFromBodyEqualsFullUpdateAfterChangingThatBodysJoint) {
+  Model full = model_;
+  for (unsigned int b = 1; b < model_.mBodies.size(); ++b) {
+    const Joint& joint = model_.mJoints[b];
+    for (unsigned int k = 0; k < joint.mDoFCount; ++k) {
+      VectorNd e = VectorNd::Zero(model_.qdot_size);
+      e[joint.q_index + k] = 1.;
+      const VectorNd q = integrate(model_, q_, e, 0.3), qd = qd_ + 0.5 * e, qdd = qdd_ - 0.7 * e;
+      UpdateKinematics(model_, q_, qd_, qdd_);
+      UpdateKinematicsFromBody(model_, b, &q, &qd, &qdd);
+      UpdateKinematics(full, q, qd, qdd);
+      for (unsigned int i = 1; i < model_.mBodies.size(); ++i) {
+        EXPECT_TRUE(Near(model_.X_base[i].E, full.X_base[i].E, 1e-14)) << name_ << " body " << i;
+        EXPECT_TRUE(Near(model_.X_base[i].r, full.X_base[i].r, 1e-14)) << name_ << " body " << i;
+        EXPECT_TRUE(Near(model_.v[i], full.v[i], 1e-13)) << name_ << " body " << i;
+        EXPECT_TRUE(Near(model_.c[i], full.c[i], 1e-13)) << name_ << " body " << i;
+        EXPECT_TRUE(Near(model_.a[i], full.a[i], 1e-13)) << name_ << " body " << i;
+      }
+      for (unsigned int f = 0; f < model_.mFixedBodies.size(); ++f)
+        EXPECT_TRUE(Near(model_.mFixedBodies[f].mBaseTransform.r,
+                         full.mFixedBodies[f].mBaseTransform.r, 1e-14))
+            << name_ << " fixed body " << f;
+      // Positions only, from the same body.
+      UpdateKinematicsCustom(model_, &q_, nullptr, nullptr);
+      UpdateKinematicsFromBody(model_, b, &q, nullptr, nullptr);
+      for (unsigned int i = 1; i < model_.mBodies.size(); ++i)
+        EXPECT_TRUE(Near(model_.X_base[i].E, full.X_base[i].E, 1e-14)) << name_ << " body " << i;
+    }
+  }
+}
 INSTANTIATE_TEST_SUITE_P(Core, KinematicsOnTrees, ::testing::Range(0, 12));
 
 Model planarArm() {

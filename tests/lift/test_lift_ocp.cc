@@ -54,16 +54,33 @@ TEST(LiftOcp, RowsPerNodeFollowTheSpec) {
   EXPECT_EQ(rows_of(authors_exo, 0), 15 + 9 + (6 + 9) + 1 + 4);
 }
 
-TEST(LiftOcp, DynamicsJacobianMatchesCentralDifferences) {
-  LiftShootingSystem exo(Case::WithExo, {2, 2, 2});
-  const int n = 24;
-  VectorNd x = VectorNd::Zero(2 * n), u = VectorNd::Constant(20, 0.2);
-  x.head(n) = exo.model().startPose();
+/// The dynamics Jacobian of every phase against central differences at the
+/// start pose with joint rates 0.1 sin(1 + i), every state_stride-th column.
+void expectJacobianOfEveryPhaseMatches(LiftShootingSystem& system, const VectorNd& u,
+                                       int state_stride) {
+  const int n = static_cast<int>(system.model().dofCount());
+  VectorNd x(2 * n);
+  x.head(n) = system.model().startPose();
   for (int i = 0; i < n; ++i)
     x[n + i] = 0.1 * std::sin(1. + i);
-  u[18] = 0.3, u[19] = -0.4;
   for (int phase = 0; phase < 3; ++phase)
-    sinew_test::expectDynamicsJacobianMatchesCentralDifferences(exo, phase, x, u, 1, 5);
+    sinew_test::expectDynamicsJacobianMatchesCentralDifferences(system, phase, x, u, 1,
+                                                                state_stride);
+}
+
+TEST(LiftOcp, DynamicsJacobianMatchesCentralDifferences) {
+  LiftShootingSystem exo(Case::WithExo, {2, 2, 2});
+  VectorNd u = VectorNd::Constant(20, 0.2);
+  u[18] = 0.3, u[19] = -0.4;
+  expectJacobianOfEveryPhaseMatches(exo, u, 5);
+}
+
+// Every column of the human-only Jacobian, in every phase: the subtree updates, the walk
+// order that restores the previous column and the zero columns of bodies that move no
+// constrained body (the head; the arms before the grip).
+TEST(LiftOcp, EveryHumanDynamicsJacobianColumnMatchesCentralDifferences) {
+  LiftShootingSystem human(Case::HumanOnly, {2, 2, 2});
+  expectJacobianOfEveryPhaseMatches(human, VectorNd::Constant(18, 0.3), 1);
 }
 
 // The coupling row is an equal and opposite pair of lumbar torques: the coupled

@@ -99,13 +99,29 @@ class Pendulum : public ShootingSystem {
   VectorNd stateScale() const override { return (VectorNd(2) << 0.5, 2.).finished(); }
 };
 
-TEST(MultipleShooting, DerivativesMatchCentralDifferences) {
+/// The pendulum with its exact Jacobian, declared second order (x = [q; qdot]).
+class SecondOrderPendulum : public Pendulum {
+ public:
+  std::unique_ptr<ShootingSystem> clone() const override {
+    return std::make_unique<SecondOrderPendulum>(*this);
+  }
+  int secondOrderPositionCount() const override { return 1; }
+  void dynamicsJacobian(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot,
+                        MatrixNd& A, MatrixNd& B) override {
+    dynamics(phase, x, u, xdot);
+    A.resize(2, 2), B.resize(2, 2);
+    A << 0., 1., -(phase + 1.) * std::cos(x[0]), -0.3;
+    B << 0., 0., u[1], u[0];
+  }
+};
+
+void expectDerivativesMatchCentralDifferences(const ShootingSystem& system) {
   ShootingOptions options;
   options.integrator.absolute_tolerance = options.integrator.relative_tolerance = 1e-12;
   options.threads = 2;
   MultipleShootingProblem ocp(
-      Pendulum(),
-      {{"one", 3, 0.8, 0.5, 1.5}, {"two", 2, 0.6, 0.6, 0.6}, {"three", 2, 0.7, 0.3, 1.0}}, options);
+      system, {{"one", 3, 0.8, 0.5, 1.5}, {"two", 2, 0.6, 0.6, 0.6}, {"three", 2, 0.7, 0.3, 1.0}},
+      options);
   EXPECT_EQ(ocp.nodeCount(), 8);
   EXPECT_EQ(ocp.variableCount(), 8 * 4 + 2);
   std::mt19937 rng(11);
@@ -136,6 +152,16 @@ TEST(MultipleShooting, DerivativesMatchCentralDifferences) {
   }
   EXPECT_LT(worst_gradient, 1e-7);
   EXPECT_LT(worst_jacobian, 1e-7);
+}
+
+TEST(MultipleShooting, DerivativesMatchCentralDifferences) {
+  expectDerivativesMatchCentralDifferences(Pendulum());
+}
+
+// The second-order path (position rows of the sensitivities taken from the
+// rate rows) gives the same exact derivatives.
+TEST(MultipleShooting, SecondOrderDerivativesMatchCentralDifferences) {
+  expectDerivativesMatchCentralDifferences(SecondOrderPendulum());
 }
 
 void expectMinimumEffortSolution(const std::string& solver) {
@@ -255,6 +281,46 @@ TEST(MultipleShooting, IntegrationFailuresNameThePhaseAndInterval) {
   const std::string message = errorMessage([&] { ocp.evaluateValues(ocp.encode(t), f, g); });
   EXPECT_NE(message.find("phase 'second', interval 3"), std::string::npos) << message;
   EXPECT_NE(message.find("not finite"), std::string::npos) << message;
+}
+
+TEST(MultipleShooting, WrongSecondOrderDeclarationsAreErrors) {
+  class Declaring : public DoubleIntegrator {
+   public:
+    Declaring(int positions, double rate_gain)
+        : DoubleIntegrator(0.), positions_(positions), rate_gain_(rate_gain) {}
+    std::unique_ptr<ShootingSystem> clone() const override {
+      return std::make_unique<Declaring>(*this);
+    }
+    int secondOrderPositionCount() const override { return positions_; }
+    void dynamicsJacobian(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot,
+                          MatrixNd& A, MatrixNd& B) override {
+      DoubleIntegrator::dynamicsJacobian(phase, x, u, xdot, A, B);
+      A(0, 1) = rate_gain_;  // dq/dt = rate_gain qdot
+    }
+
+   private:
+    int positions_;
+    double rate_gain_;
+  };
+  const auto evaluate = [](const ShootingSystem& system) {
+    return errorMessage([&] {
+      MultipleShootingProblem ocp(system, {{"move", 2, 1.0, 1.0, 1.0}});
+      double f;
+      VectorNd gradient, g, jacobian;
+      ocp.evaluate(ocp.initialPoint(), f, gradient, g, jacobian);
+    });
+  };
+  EXPECT_EQ(evaluate(Declaring(1, 1.)), "no exception");
+  const std::string not_rates = evaluate(Declaring(1, 2.));
+  EXPECT_NE(not_rates.find("phase 'move', interval 0"), std::string::npos) << not_rates;
+  EXPECT_NE(not_rates.find("row 0 of the dynamics Jacobian is not d(q_0)/dt = qdot_0"),
+            std::string::npos)
+      << not_rates;
+  const std::string too_many = evaluate(Declaring(2, 1.));
+  EXPECT_NE(
+      too_many.find("secondOrderPositionCount(): expected 0 .. 1 (half the state size), got 2"),
+      std::string::npos)
+      << too_many;
 }
 
 // The back end's multipliers certify the optimum: residual with Ipopt's lambda and z.

@@ -9,6 +9,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 namespace sinew {
@@ -142,10 +143,22 @@ void LiftShootingSystem::dynamicsJacobian(int phase, const VectorNd& x, const Ve
   const VectorNd q = x.head(n), qdot = x.tail(n);
   MatrixNd dtau_du;
   const JointTorqueDerivatives act = controlTorques(lift_, muscles_, q, qdot, u, &dtau_du);
-  VectorNd qddot(n);
-  ForwardDynamicsConstraintsDirect(model, q, qdot, act.tau, cs, qddot);
-  const VectorNd lambda = cs.force;
-  const Eigen::PartialPivLU<MatrixNd> kkt(cs.A);  // [H G^T; G 0] of this solve
+  // ForwardDynamicsConstraintsDirect's solve, keeping its one LU of [H G^T; G 0] for the
+  // Jacobian's columns below.
+  CalcConstrainedSystemVariables(model, q, qdot, act.tau, cs);
+  MatrixNd K(n + m, n + m);
+  K << cs.H, cs.G.transpose(), cs.G, MatrixNd::Zero(m, m);
+  const Eigen::PartialPivLU<MatrixNd> kkt(K);
+  VectorNd b(n + m);
+  b << act.tau - cs.C, cs.gamma;
+  const VectorNd solved = kkt.solve(b);
+  if (!solved.allFinite() || !(kkt.matrixLU().diagonal().cwiseAbs().minCoeff() > 0.)) {
+    std::ostringstream msg;
+    msg << "LiftShootingSystem::dynamicsJacobian: phase " << phase + 1
+        << ": the KKT matrix [H G^T; G 0] is singular at this state";
+    throw Errors::RBDLError(msg.str());
+  }
+  const VectorNd qddot = solved.head(n), lambda = -solved.tail(m);
   xdot.resize(nx);
   xdot << qdot, qddot;
 
@@ -164,35 +177,80 @@ void LiftShootingSystem::dynamicsJacobian(int phase, const VectorNd& x, const Ve
   }
   const VectorNd zero = VectorNd::Zero(n);
   const MatrixNd& G0 = cs.G;  // at q: the differences write their G elsewhere
-  MatrixNd G;
-  VectorNd gamma(m);
-  // The constraint part of R: [-G^T lambda; G qddot - gamma].
-  const auto constraintResidual = [&](const VectorNd& qq, const VectorNd& vv, bool q_changed,
-                                      VectorNd& r) {
-    UpdateKinematicsCustom(model, &qq, &vv, &zero);
-    if (q_changed) CalcConstraintsJacobian(model, qq, cs, G, false);
-    const MatrixNd& GG = q_changed ? G : G0;
-    for (const auto& constraint : cs.constraints)
-      constraint->calcGamma(model, 0., qq, vv, GG, gamma, cs.cache, false);
+  const auto residual = [&](const MatrixNd& GG, const VectorNd& gg, VectorNd& r) {
     r.resize(n + m);
     r.head(n).noalias() = -GG.transpose() * lambda;
-    r.tail(m).noalias() = GG * qddot - gamma;
+    r.tail(m).noalias() = GG * qddot - gg;
   };
-  VectorNd r0, r;
-  constraintResidual(q, qdot, false, r0);
-  VectorNd qq = q, vv = qdot;
-  for (int j = 0; j < nx; ++j) {
-    const bool position = j < n;
-    double& entry = position ? qq[j] : vv[j - n];
-    const double original = entry, h = 1e-7 * std::max(1., std::fabs(original));
-    entry = original + h;
-    constraintResidual(qq, vv, position, r);
-    entry = original;
-    if (position)
-      rhs.col(j) += (r0 - r) / h;
-    else
-      rhs.col(j).tail(m) += (r0.tail(m) - r.tail(m)) / h;  // G^T lambda has no qdot
+  VectorNd gamma(m), r0, r;
+  UpdateKinematicsCustom(model, &q, &qdot, &zero);
+  for (const auto& constraint : cs.constraints)
+    constraint->calcGamma(model, 0., q, qdot, G0, gamma, cs.cache, false);
+  const VectorNd gamma0 = gamma;
+  residual(G0, gamma0, r0);
+
+  // Constraint k reads only the kinematics of its bodies: bit k of moved[b] is set when the
+  // subtree of body b holds one of them. The other constraints keep their rows of G0 and
+  // gamma0, and a coordinate whose subtree holds no constrained body (the head; the arms
+  // before the grip) has a zero column. The custom constraints of these sets are the lumbar
+  // coupling rows, constant in q and qdot, with no bodies.
+  const unsigned int bodies = static_cast<unsigned int>(model.mBodies.size());
+  const size_t constraint_count = cs.constraints.size();
+  std::vector<uint64_t> moved(bodies, 0);
+  for (size_t k = 0; k < constraint_count; ++k) {
+    const uint64_t bit = k < 64 ? uint64_t(1) << k : ~uint64_t(0);  // > 64: all of them
+    for (const unsigned int id : cs.constraints[k]->getBodyIds()) {
+      unsigned int body =
+          model.IsFixedBodyId(id)
+              ? model.mFixedBodies[id - model.fixed_body_discriminator].mMovableParent
+              : id;
+      for (; body != 0 && (moved[body] & bit) != bit; body = model.lambda[body])
+        moved[body] |= bit;
+    }
   }
+  // The constraint part of R, [-G^T lambda; G qddot - gamma], at (qq, vv) with the
+  // kinematics updated from body first_body on and the constraints of `which` recomputed.
+  MatrixNd G = G0;
+  const auto perturbedResidual = [&](const VectorNd& qq, const VectorNd& vv, bool q_changed,
+                                     unsigned int first_body, uint64_t which, VectorNd& r) {
+    UpdateKinematicsFromBody(model, first_body, &qq, &vv, &zero);
+    const auto recomputed = [which](size_t k) { return k >= 64 || ((which >> k) & 1) != 0; };
+    if (q_changed) {
+      G = G0;
+      for (size_t k = 0; k < constraint_count; ++k)
+        if (recomputed(k))
+          cs.constraints[k]->calcConstraintJacobian(model, 0., qq, zero, G, cs.cache, false);
+    }
+    const MatrixNd& GG = q_changed ? G : G0;
+    gamma = gamma0;
+    for (size_t k = 0; k < constraint_count; ++k)
+      if (recomputed(k))
+        cs.constraints[k]->calcGamma(model, 0., qq, vv, GG, gamma, cs.cache, false);
+    residual(GG, gamma, r);
+  };
+  // A coordinate of body b's joint changes only bodies b, b+1, ... (descendants have larger
+  // ids). Walking the bodies downwards, each update from min(b, perturbed) also restores
+  // the bodies the previous column perturbed.
+  unsigned int perturbed = bodies;  // bodies from here on hold the previous column's state
+  VectorNd qq = q, vv = qdot;
+  for (const bool position : {true, false})
+    for (unsigned int b = bodies - 1; b > 0; --b) {
+      if (moved[b] == 0) continue;
+      const Joint& joint = model.mJoints[b];
+      for (unsigned int k = 0; k < joint.mDoFCount; ++k) {
+        const int coordinate = static_cast<int>(joint.q_index + k);
+        double& entry = position ? qq[coordinate] : vv[coordinate];
+        const double original = entry, h = 1e-7 * std::max(1., std::fabs(original));
+        entry = original + h;
+        perturbedResidual(qq, vv, position, std::min(perturbed, b), moved[b], r);
+        perturbed = b;
+        entry = original;
+        if (position)
+          rhs.col(coordinate) += (r0 - r) / h;
+        else  // G^T lambda has no qdot
+          rhs.col(n + coordinate).tail(m) += (r0.tail(m) - r.tail(m)) / h;
+      }
+    }
   for (int i = 0; i < n; ++i)
     rhs(i, i) += act.dtau_dq[i], rhs(i, n + i) += act.dtau_dqdot[i];
   rhs.block(0, nx, n, nu) = dtau_du;

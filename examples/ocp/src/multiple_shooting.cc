@@ -50,6 +50,23 @@ std::string forEachItemOnThreads(size_t threads, int count, const Work& work,
 
 constexpr double kInfinity = 1e20;
 
+/// The rows a second-order system declares: A's top `positions` rows are
+/// [0 I 0] and B's are zero (exactly: dq/dt = qdot is no approximation).
+void requireSecondOrderRows(const MatrixNd& A, const MatrixNd& B, int positions, double tau) {
+  for (int i = 0; i < positions; ++i) {
+    bool ok = B.row(i).isZero(0.);
+    for (Eigen::Index j = 0; j < A.cols() && ok; ++j)
+      ok = A(i, j) == (j == positions + i ? 1. : 0.);
+    if (!ok) {
+      std::ostringstream msg;
+      msg << "secondOrderPositionCount() = " << positions << ", but row " << i
+          << " of the dynamics Jacobian is not d(q_" << i << ")/dt = qdot_" << i
+          << " (at normalised time " << tau << ")";
+      throw IntegrationError(msg.str(), tau);
+    }
+  }
+}
+
 void keepInfiniteBoundsInfinite(VectorNd& lower, VectorNd& upper) {
   for (Eigen::Index i = 0; i < lower.size(); ++i) {
     if (lower[i] <= -1e-3 * kInfinity) lower[i] = -kInfinity;
@@ -129,6 +146,13 @@ MultipleShootingProblem::MultipleShootingProblem(const ShootingSystem& system,
   for (int t = 0; t < threads; ++t)
     systems_.push_back(system.clone());
   nx_ = system.stateSize(), nu_ = system.controlSize();
+  const int positions = system.secondOrderPositionCount();
+  if (positions < 0 || 2 * positions > nx_) {
+    std::ostringstream msg;
+    msg << "MultipleShootingProblem: secondOrderPositionCount(): expected 0 .. " << nx_ / 2
+        << " (half the state size), got " << positions;
+    throw RBDLInvalidParameterError(msg.str());
+  }
   state_scale_ = system.stateScale(), control_scale_ = system.controlScale();
   int intervals = 0;
   for (size_t p = 0; p < phases_.size(); ++p)
@@ -313,6 +337,7 @@ void MultipleShootingProblem::integrate(ShootingSystem& system, int phase, const
   // Pass 2: the same steps, with the sensitivities S = dy/dp, p = (s, u0, u1, delta),
   // differentiated through every stage (exact for the frozen step sequence).
   using F = Fehlberg45;
+  const int positions = system.secondOrderPositionCount(), rates = nx - positions;
   y << s, 0.;
   MatrixNd S = MatrixNd::Zero(ny, np);
   S.topLeftCorner(nx, nx).setIdentity();
@@ -329,18 +354,21 @@ void MultipleShootingProblem::integrate(ShootingSystem& system, int phase, const
       const VectorNd u = (1. - tau_i) * u0 + tau_i * u1;
       const VectorNd x = Y.head(nx);
       system.dynamicsJacobian(phase, x, u, xdot, A, B);
+      if (positions > 0) requireSecondOrderRows(A, B, positions, tau_i);
       const double L = system.runningCost(phase, x, u);
       system.runningCostGradient(phase, x, u, Lx, Lu);
       k[i].resize(ny);
       k[i] << delta * xdot, delta * L;
-      // dk = delta [A; Lx^T] dx + delta [B; Lu^T] du + (f, L) ddelta.
+      // dk = delta [A; Lx^T] dx + delta [B; Lu^T] du + (f, L) ddelta; the position rows of
+      // a second-order system are d qdot.
       dK[i].resize(ny, np);
-      dK[i].topRows(nx).noalias() = delta * (A * dY.topRows(nx));
+      dK[i].topRows(positions) = delta * dY.middleRows(positions, positions);
+      dK[i].middleRows(positions, rates).noalias() = delta * (A.bottomRows(rates) * dY.topRows(nx));
       dK[i].row(nx).noalias() = delta * (Lx.transpose() * dY.topRows(nx));
-      const MatrixNd Bu = delta * B;
+      const MatrixNd Bu = delta * B.bottomRows(rates);
       const VectorNd Lu_delta = delta * Lu;
-      dK[i].block(0, nx, nx, nu) += (1. - tau_i) * Bu;
-      dK[i].block(0, nx + nu, nx, nu) += tau_i * Bu;
+      dK[i].block(positions, nx, rates, nu) += (1. - tau_i) * Bu;
+      dK[i].block(positions, nx + nu, rates, nu) += tau_i * Bu;
       dK[i].block(nx, nx, 1, nu) += (1. - tau_i) * Lu_delta.transpose();
       dK[i].block(nx, nx + nu, 1, nu) += tau_i * Lu_delta.transpose();
       dK[i].col(np - 1).head(nx) += xdot;

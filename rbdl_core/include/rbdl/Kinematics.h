@@ -27,6 +27,16 @@ RBDL_DLLAPI void UpdateKinematics(Model& model, const Math::VectorNd& Q, const M
 /// velocity state of the last update.
 RBDL_DLLAPI void UpdateKinematicsCustom(Model& model, const Math::VectorNd* Q,
                                         const Math::VectorNd* QDot, const Math::VectorNd* QDDot);
+/// Sinew addition: UpdateKinematicsCustom of the movable bodies with ids from
+/// first_body to mBodies.size() - 1; the others keep the state of the last update.
+/// This equals the full update when Q, QDot and QDDot differ from those of
+/// the last update only in coordinates of joints of bodies >= first_body
+/// (a body's descendants have larger ids): finite differences of kinematic
+/// quantities use it to recompute one subtree per perturbed coordinate.
+/// Throws RBDLInvalidParameterError unless 1 <= first_body < mBodies.size().
+RBDL_DLLAPI void UpdateKinematicsFromBody(Model& model, unsigned int first_body,
+                                          const Math::VectorNd* Q, const Math::VectorNd* QDot,
+                                          const Math::VectorNd* QDDot);
 /// Base coordinates of a point given in body coordinates.
 RBDL_DLLAPI Math::Vector3d CalcBodyToBaseCoordinates(Model& model, const Math::VectorNd& Q,
                                                      unsigned int body_id,
@@ -172,6 +182,11 @@ void UpdateKinematics(const Model& model, DataTpl<T>& data, const Math::VectorNT
 template <typename T>
 void UpdateKinematicsCustom(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>* Q,
                             const Math::VectorNTpl<T>* QDot, const Math::VectorNTpl<T>* QDDot);
+/// Data form of UpdateKinematicsFromBody (Sinew addition).
+template <typename T>
+void UpdateKinematicsFromBody(const Model& model, DataTpl<T>& data, unsigned int first_body,
+                              const Math::VectorNTpl<T>* Q, const Math::VectorNTpl<T>* QDot,
+                              const Math::VectorNTpl<T>* QDDot);
 /// Data form: base coordinates (m) of a point given in body coordinates.
 template <typename T>
 Math::Vector3Tpl<T> CalcBodyToBaseCoordinates(const Model& model, DataTpl<T>& data,
@@ -248,6 +263,9 @@ Math::SpatialVectorTpl<T> CalcPointAcceleration6D(
   EXTERN template void UpdateKinematicsCustom<T>(                                                  \
       const Model&, DataTpl<T>&, const Math::VectorNTpl<T>*, const Math::VectorNTpl<T>*,           \
       const Math::VectorNTpl<T>*);                                                                 \
+  EXTERN template void UpdateKinematicsFromBody<T>(                                                \
+      const Model&, DataTpl<T>&, unsigned int, const Math::VectorNTpl<T>*,                         \
+      const Math::VectorNTpl<T>*, const Math::VectorNTpl<T>*);                                     \
   EXTERN template Math::Vector3Tpl<T> CalcBodyToBaseCoordinates<T>(                                \
       const Model&, DataTpl<T>&, const Math::VectorNTpl<T>&, unsigned int,                         \
       const Eigen::Matrix<T, 3, 1>&, bool);                                                        \

@@ -43,6 +43,8 @@ class CompactLiftSystem : public ocp::ShootingSystem {
   std::unique_ptr<ocp::ShootingSystem> clone() const override;
 
   int stateSize() const override { return 2 * static_cast<int>(independent_.size()); }
+  /// x = [q; qdot]: the position rows of the dynamics are dq/dt = qdot.
+  int secondOrderPositionCount() const override { return static_cast<int>(independent_.size()); }
   int controlSize() const override { return full_.controlSize(); }
   /// xdot_r = (qdot_i, qddot_i) of the full constrained dynamics at fullState().
   void dynamics(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot) override;

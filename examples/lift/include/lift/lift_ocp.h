@@ -71,6 +71,8 @@ class LiftShootingSystem : public ocp::ShootingSystem {
   std::unique_ptr<ocp::ShootingSystem> clone() const override;
 
   int stateSize() const override { return 2 * static_cast<int>(lift_.dofCount()); }
+  /// x = [q; qdot]: the position rows of the dynamics are dq/dt = qdot.
+  int secondOrderPositionCount() const override { return static_cast<int>(lift_.dofCount()); }
   int controlSize() const override;
   void dynamics(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot) override;
   /// Differentiates the KKT conditions at the solved (qddot, lambda):

@@ -49,6 +49,12 @@ class ShootingSystem {
   /// central differences of dynamics(); override with exact derivatives.
   virtual void dynamicsJacobian(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot,
                                 MatrixNd& A, MatrixNd& B);
+  /// p > 0 declares a second-order system: x = [q; qdot; rest] with q and
+  /// qdot of size p and dq/dt = qdot exactly, so that the top p rows of A are
+  /// [0 I 0] and those of B are zero. The sensitivities then skip the
+  /// products of those rows (about half the work of a mechanical system);
+  /// integration throws IntegrationError naming the row if A or B disagree.
+  virtual int secondOrderPositionCount() const { return 0; }
   /// Lagrange cost integrand L_phase(x, u) and its gradient.
   virtual double runningCost(int phase, const VectorNd& x, const VectorNd& u) = 0;
   virtual void runningCostGradient(int phase, const VectorNd& x, const VectorNd& u, VectorNd& Lx,

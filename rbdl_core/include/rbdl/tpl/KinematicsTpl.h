@@ -64,24 +64,26 @@ inline void forEachSupportingAxis(const Model& model, const DataTpl<T>& data,
   }
 }
 
-}  // namespace Internal
-
+/// UpdateKinematicsCustom of bodies first_body .. n-1 (the checks included;
+/// `fn` names the caller in errors).
 template <typename T>
-void UpdateKinematicsCustom(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>* Q,
-                            const Math::VectorNTpl<T>* QDot, const Math::VectorNTpl<T>* QDDot) {
-  const char* fn = "UpdateKinematicsCustom";
-  if (Q) Internal::checkQ(fn, model, *Q);
+void updateKinematicsOfBodies(const char* fn, const Model& model, DataTpl<T>& data,
+                              unsigned int first_body, const Math::VectorNTpl<T>* Q,
+                              const Math::VectorNTpl<T>* QDot, const Math::VectorNTpl<T>* QDDot) {
+  const unsigned int n = static_cast<unsigned int>(model.mBodies.size());
+  if (Q) checkQ(fn, model, *Q);
   if (QDot) {
     if (!Q)
       throw Errors::RBDLInvalidParameterError(
-          "UpdateKinematicsCustom: QDot given without Q; velocities need the joint positions");
-    Internal::checkQDot(fn, model, *QDot, "QDot");
+          std::string(fn) + ": QDot given without Q; velocities need the joint positions");
+    checkQDot(fn, model, *QDot, "QDot");
   }
   // QDDot alone reuses the velocity-level state (X_lambda, c) of the last update, as RBDL.
-  if (QDDot) Internal::checkQDot(fn, model, *QDDot, "QDDot");
-  const unsigned int n = static_cast<unsigned int>(model.mBodies.size());
+  if (QDDot) checkQDot(fn, model, *QDDot, "QDDot");
+  // A body's parent has a smaller id, so bodies below first_body read only
+  // state that this update leaves as it was.
   if (Q && !QDot) {
-    for (unsigned int i = 1; i < n; ++i) {
+    for (unsigned int i = first_body; i < n; ++i) {
       jcalc_X_lambda_S(model, data, i, *Q);
       const unsigned int lambda = model.lambda[i];
       data.X_base[i] = lambda != 0 ? data.X_lambda[i] * data.X_base[lambda] : data.X_lambda[i];
@@ -89,17 +91,17 @@ void UpdateKinematicsCustom(const Model& model, DataTpl<T>& data, const Math::Ve
   }
   if (QDot) {
     data.v[0].setZero();
-    for (unsigned int i = 1; i < n; ++i)
-      Internal::forwardVelocityStep(model, data, i, *Q, *QDot);
+    for (unsigned int i = first_body; i < n; ++i)
+      forwardVelocityStep(model, data, i, *Q, *QDot);
   }
   if (QDDot) {
     data.a[0].setZero();
-    for (unsigned int i = 1; i < n; ++i) {
+    for (unsigned int i = first_body; i < n; ++i) {
       const Joint& joint = model.mJoints[i];
       const unsigned int qi = joint.q_index;
       Math::SpatialVectorTpl<T> ai = data.X_lambda[i].apply(data.a[model.lambda[i]]) + data.c[i];
       if (joint.mJointType == JointTypeCustom) {
-        Internal::requireModelDataForCustomJoint(model, data, i);
+        requireModelDataForCustomJoint(model, data, i);
         if constexpr (std::is_same<T, double>::value) {
           const CustomJoint* custom = model.mCustomJoints[joint.custom_joint_index];
           ai += custom->S * QDDot->segment(qi, custom->mDoFCount);
@@ -112,6 +114,29 @@ void UpdateKinematicsCustom(const Model& model, DataTpl<T>& data, const Math::Ve
       data.a[i] = ai;
     }
   }
+}
+
+}  // namespace Internal
+
+template <typename T>
+void UpdateKinematicsCustom(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>* Q,
+                            const Math::VectorNTpl<T>* QDot, const Math::VectorNTpl<T>* QDDot) {
+  Internal::updateKinematicsOfBodies("UpdateKinematicsCustom", model, data, 1, Q, QDot, QDDot);
+}
+
+template <typename T>
+void UpdateKinematicsFromBody(const Model& model, DataTpl<T>& data, unsigned int first_body,
+                              const Math::VectorNTpl<T>* Q, const Math::VectorNTpl<T>* QDot,
+                              const Math::VectorNTpl<T>* QDDot) {
+  const char* fn = "UpdateKinematicsFromBody";
+  const unsigned int n = static_cast<unsigned int>(model.mBodies.size());
+  if (first_body < 1 || first_body >= n) {
+    std::ostringstream msg;
+    msg << fn << ": expected first_body in [1, " << n - 1 << "] (a movable body id), got "
+        << first_body;
+    throw Errors::RBDLInvalidParameterError(msg.str());
+  }
+  Internal::updateKinematicsOfBodies(fn, model, data, first_body, Q, QDot, QDDot);
 }
 
 template <typename T>
