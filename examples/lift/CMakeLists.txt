@@ -46,7 +46,7 @@ if(BUILD_TESTING)
     PASS_REGULAR_EXPRESSION "unknown solver 'simplex': expected 'ipopt' or 'slsqp'")
   # lift-study --quick from the naive guess, then a schema check of summary.json. The Release
   # build also requires convergence by the re-check (violation <= 1e-6, KKT residual <= 1e-5;
-  # 178 iterations, 183 s on a quiet machine); the sanitizer build, several times slower, runs
+  # 205 iterations, 74 s in a local ctest -j2 run); the sanitizer build, several times slower, runs
   # 240 s of it and checks the schema only.
   if(SINEW_SANITIZE)
     set(_study_limit 240)

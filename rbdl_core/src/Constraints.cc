@@ -277,6 +277,7 @@ void ConstraintSet::clear() {
     vec->setZero();
   for (MatrixNd* mat : {&H, &G, &A, &K})
     mat->setZero();
+  A_lu = Eigen::PartialPivLU<MatrixNd>();
   cache.vecNZeros.setZero();
   for (VectorNd* vec : {&cache.vecNA, &cache.vecNB, &cache.vecNC, &cache.vecND})
     vec->setZero();
@@ -349,9 +350,11 @@ bool pivotsNonSingular(const VectorNd& pivots) {
 
 /// Solves A x = b with the chosen dense solver. Returns false when a solver
 /// that needs a regular matrix (all but ColPivHouseholderQR, which is rank
-/// revealing and returns a least-squares solution) finds it singular.
+/// revealing and returns a least-squares solution) finds it singular. With
+/// `lu_out`, a partial-pivoting LU is computed there and kept.
 bool solveLinearSystem(const char* function, const MatrixNd& A_mat, const VectorNd& b_vec,
-                       VectorNd& x_vec, LinearSolver solver) {
+                       VectorNd& x_vec, LinearSolver solver,
+                       Eigen::PartialPivLU<MatrixNd>* lu_out = nullptr) {
   if (A_mat.rows() != b_vec.size() || A_mat.cols() != A_mat.rows()) {
     std::ostringstream msg;
     msg << function << ": system of size " << A_mat.rows() << " x " << A_mat.cols()
@@ -360,7 +363,9 @@ bool solveLinearSystem(const char* function, const MatrixNd& A_mat, const Vector
   }
   switch (solver) {
     case LinearSolverPartialPivLU: {
-      const Eigen::PartialPivLU<MatrixNd> lu(A_mat);
+      Eigen::PartialPivLU<MatrixNd> local;
+      Eigen::PartialPivLU<MatrixNd>& lu = lu_out ? *lu_out : local;
+      lu.compute(A_mat);
       x_vec = lu.solve(b_vec);
       return pivotsNonSingular(lu.matrixLU().diagonal());
     }
@@ -491,7 +496,8 @@ void rejectLLTForKKT(const char* function, LinearSolver linear_solver) {
 /// Assembles [H G^T; G 0] x = [c; gamma] and solves it; false if singular.
 bool assembleAndSolveKKT(const MatrixNd& H, const MatrixNd& G, const VectorNd& c,
                          const VectorNd& gamma, MatrixNd& A, VectorNd& b, VectorNd& x,
-                         LinearSolver linear_solver) {
+                         LinearSolver linear_solver,
+                         Eigen::PartialPivLU<MatrixNd>* lu_out = nullptr) {
   rejectLLTForKKT("SolveConstrainedSystemDirect", linear_solver);
   const Eigen::Index n = H.rows(), nc = G.rows();
   A.resize(n + nc, n + nc);
@@ -501,11 +507,11 @@ bool assembleAndSolveKKT(const MatrixNd& H, const MatrixNd& G, const VectorNd& c
   A.bottomRightCorner(nc, nc).setZero();
   b.resize(n + nc);
   b << c, gamma;
-  return solveLinearSystem("SolveConstrainedSystemDirect", A, b, x, linear_solver);
+  return solveLinearSystem("SolveConstrainedSystemDirect", A, b, x, linear_solver, lu_out);
 }
 
 bool solveKKT(ConstraintSet& CS, const VectorNd& c, const VectorNd& rhs) {
-  return assembleAndSolveKKT(CS.H, CS.G, c, rhs, CS.A, CS.b, CS.x, CS.linear_solver);
+  return assembleAndSolveKKT(CS.H, CS.G, c, rhs, CS.A, CS.b, CS.x, CS.linear_solver, &CS.A_lu);
 }
 }  // namespace
 

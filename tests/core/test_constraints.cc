@@ -167,6 +167,12 @@ TEST(ConstrainedDynamics, AllSolversAgreeAndSatisfyTheConstraints) {
       VectorNd qdd(n);
       ForwardDynamicsConstraintsDirect(s.model, s.q, s.qd, s.tau, s.cs, qdd);
       EXPECT_TRUE(Near(qdd_direct, qdd, 1e-10)) << entry.first << " solver " << solver;
+      if (solver == LinearSolverPartialPivLU) {
+        // The kept LU is the KKT matrix's: it reproduces A and the solution [qdd; -lambda].
+        ASSERT_EQ(s.cs.A_lu.rows(), s.cs.A.rows()) << entry.first;
+        EXPECT_TRUE(Near(MatrixNd(s.cs.A_lu.reconstructedMatrix()), s.cs.A, 1e-12)) << entry.first;
+        EXPECT_TRUE(Near(VectorNd(s.cs.A_lu.solve(s.cs.b)), s.cs.x, 1e-10)) << entry.first;
+      }
     }
     s.cs.SetSolver(LinearSolverColPivHouseholderQR);
     // The Data form on a shared const Model gives the same result.

@@ -3,6 +3,8 @@
 #include "jacobian_check.h"
 #include "lift/lift_ocp.h"
 
+#include <rbdl/rbdl_errors.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -132,6 +134,47 @@ TEST(LiftOcp, InitialGuessInterpolatesTheRecordedEvents) {
   EXPECT_NEAR(guess.states[42][c.knee], 0.062030, 1e-12);  // end
   EXPECT_EQ(guess.controls[10][3], 0.1);
   EXPECT_EQ(guess.states[20][15 + c.hip], 0.);  // velocities 0
+}
+
+TEST(LiftOcp, MeanActivationCurvatureIsTheObjectivesSecondDerivative) {
+  LiftOcpSettings settings;
+  settings.intervals = {3, 2, 3};
+  const LiftShootingSystem human(Case::HumanOnly, settings.intervals);
+  ocp::ShootingOptions options;
+  options.integrator.absolute_tolerance = options.integrator.relative_tolerance = 1e-6;
+  ocp::MultipleShootingProblem problem(human, liftPhases(settings), options);
+  problem.setInitialGuess(liftInitialGuess(problem, human.model()));
+  const VectorNd z0 = problem.initialPoint();
+  // The cost is quadratic in the activations and the RKF45 quadrature of a
+  // quadratic in time is exact, so the central second difference is exact up
+  // to round-off, whatever the step sequence.
+  const double e = 0.05;
+  double f0 = 0., f_plus = 0., f_minus = 0.;
+  VectorNd g;
+  problem.evaluateValues(z0, f0, g);
+  const int nodes = problem.nodeCount(), nx = human.stateSize(), nu = human.controlSize();
+  std::vector<double> curvature;
+  for (int k = 0; k < nodes; ++k) {
+    VectorNd z = z0;
+    const int v = nodes * nx + k * nu + 7;  // variables: states, then controls (scale 1)
+    z[v] += e;
+    problem.evaluateValues(z, f_plus, g);
+    z[v] -= 2. * e;
+    problem.evaluateValues(z, f_minus, g);
+    curvature.push_back((f_plus - 2. * f0 + f_minus) / (e * e));
+  }
+  EXPECT_NEAR(curvature[4], 2. * 0.36 / 6., 1e-9);  // inside phase 2: 0.72 s in two intervals
+  double mean = 0.;
+  for (double c : curvature)
+    mean += c / nodes;
+  EXPECT_NEAR(meanActivationCurvature({1.5, 0.72, 1.344}, {3, 2, 3}), mean, 1e-9);
+
+  EXPECT_THROW(meanActivationCurvature({1.5, 0.72}, {3, 2, 3}),
+               RigidBodyDynamics::Errors::RBDLSizeMismatchError);
+  EXPECT_THROW(meanActivationCurvature({1.5, 0.72, 1.3}, {3, 0, 3}),
+               RigidBodyDynamics::Errors::RBDLInvalidParameterError);
+  EXPECT_THROW(meanActivationCurvature({1.5, -0.72, 1.3}, {3, 2, 3}),
+               RigidBodyDynamics::Errors::RBDLInvalidParameterError);
 }
 
 }  // namespace

@@ -196,10 +196,7 @@ TEST(NlpSolvers, FreeDurationsOfTwoPhases) {
   for (const char* solver : {"ipopt", "slsqp"}) {
     MultipleShootingProblem ocp(DoubleIntegrator(1.),
                                 {{"first", 4, 1.0, 0.3, 3.0}, {"second", 4, 1.0, 0.3, 3.0}});
-    // SLSQP stops on its own objective-change test, here at a KKT residual of 2e-5.
-    SolverOptions options;
-    options.tolerance = 1e-4;
-    const SolverResult r = solve(solver, ocp, options);
+    const SolverResult r = solve(solver, ocp, SolverOptions());
     EXPECT_TRUE(r.converged) << solver << ": " << r.message << " violation "
                              << r.max_constraint_violation << " kkt " << r.kkt_residual;
     const ShootingTrajectory t = ocp.decode(r.x);
@@ -207,6 +204,27 @@ TEST(NlpSolvers, FreeDurationsOfTwoPhases) {
     EXPECT_NEAR(t.durations[0], T / 2., 1e-4) << solver;
     EXPECT_NEAR(r.objective, 12. / (T * T * T) + T, 1e-6) << solver;
   }
+}
+
+// The SLSQP back end runs our convergence test on the iterates, and restarts
+// SLSQP when NLopt stops on its own tests first. Here no iterate can pass a
+// KKT tolerance of 1e-14: SLSQP stops on its objective-change test, restarts
+// five times and reports the last iterate as not converged.
+TEST(NlpSolvers, SlsqpStopsOnOurTestOrRestarts) {
+  const double T = std::pow(36., 0.25);
+  MultipleShootingProblem ocp(DoubleIntegrator(1.),
+                              {{"first", 4, 1.0, 0.3, 3.0}, {"second", 4, 1.0, 0.3, 3.0}});
+  const SolverResult r = solve("slsqp", ocp, SolverOptions());
+  EXPECT_TRUE(r.converged) << r.message << " kkt " << r.kkt_residual;
+  EXPECT_EQ(r.message, "converged (our test at an iterate)");
+  EXPECT_NEAR(r.objective, 12. / (T * T * T) + T, 1e-8);
+
+  SolverOptions strict;
+  strict.tolerance = 1e-14;
+  const SolverResult s = solve("slsqp", ocp, strict);
+  EXPECT_FALSE(s.converged);
+  EXPECT_NE(s.message.find("; 5 restarts"), std::string::npos) << s.message;
+  EXPECT_NEAR(s.objective, 12. / (T * T * T) + T, 1e-8);
 }
 
 TEST(MultipleShooting, ValuesOnlyEvaluationEqualsTheFullOne) {

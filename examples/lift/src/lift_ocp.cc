@@ -76,6 +76,30 @@ std::vector<ocp::PhaseSpec> liftPhases(const LiftOcpSettings& s) {
           {"lift", s.intervals[2], 0.8 * 1.68, 0.5, 1.2 * 0.8 * 1.68}};
 }
 
+double meanActivationCurvature(const std::vector<double>& durations,
+                               const std::vector<int>& intervals) {
+  if (durations.size() != intervals.size() || durations.empty()) {
+    std::ostringstream msg;
+    msg << "meanActivationCurvature: expected one duration per phase (" << intervals.size()
+        << " phases), got " << durations.size();
+    throw Errors::RBDLSizeMismatchError(msg.str());
+  }
+  double total = 0.;
+  int interval_count = 0;
+  for (size_t p = 0; p < durations.size(); ++p) {
+    if (intervals[p] < 1 || !(durations[p] > 0.) || !std::isfinite(durations[p])) {
+      std::ostringstream msg;
+      msg << "meanActivationCurvature: phase " << p + 1 << " needs at least one interval and a "
+          << "positive duration, got " << intervals[p] << " intervals of " << durations[p] << " s";
+      throw Errors::RBDLInvalidParameterError(msg.str());
+    }
+    total += durations[p], interval_count += intervals[p];
+  }
+  // Every interval adds h/6 to each of its two end nodes: the sum over the
+  // nodes is 2 * total / 6, shared by interval_count + 1 nodes.
+  return total / 3. / (interval_count + 1);
+}
+
 LiftShootingSystem::LiftShootingSystem(Case which, const std::array<int, 3>& intervals,
                                        LiftFormulation formulation)
     : lift_(which), muscles_(lift_), intervals_(intervals), formulation_(formulation) {
@@ -143,22 +167,12 @@ void LiftShootingSystem::dynamicsJacobian(int phase, const VectorNd& x, const Ve
   const VectorNd q = x.head(n), qdot = x.tail(n);
   MatrixNd dtau_du;
   const JointTorqueDerivatives act = controlTorques(lift_, muscles_, q, qdot, u, &dtau_du);
-  // ForwardDynamicsConstraintsDirect's solve, keeping its one LU of [H G^T; G 0] for the
-  // Jacobian's columns below.
-  CalcConstrainedSystemVariables(model, q, qdot, act.tau, cs);
-  MatrixNd K(n + m, n + m);
-  K << cs.H, cs.G.transpose(), cs.G, MatrixNd::Zero(m, m);
-  const Eigen::PartialPivLU<MatrixNd> kkt(K);
-  VectorNd b(n + m);
-  b << act.tau - cs.C, cs.gamma;
-  const VectorNd solved = kkt.solve(b);
-  if (!solved.allFinite() || !(kkt.matrixLU().diagonal().cwiseAbs().minCoeff() > 0.)) {
-    std::ostringstream msg;
-    msg << "LiftShootingSystem::dynamicsJacobian: phase " << phase + 1
-        << ": the KKT matrix [H G^T; G 0] is singular at this state";
-    throw Errors::RBDLError(msg.str());
-  }
-  const VectorNd qddot = solved.head(n), lambda = -solved.tail(m);
+  // ForwardDynamicsConstraintsDirect keeps the LU of its KKT matrix [H G^T; G 0] in
+  // cs.A_lu (the sets use LinearSolverPartialPivLU): it serves the columns below.
+  VectorNd qddot(n);
+  ForwardDynamicsConstraintsDirect(model, q, qdot, act.tau, cs, qddot);
+  const VectorNd lambda = cs.force;
+  const Eigen::PartialPivLU<MatrixNd>& kkt = cs.A_lu;
   xdot.resize(nx);
   xdot << qdot, qddot;
 
@@ -200,10 +214,8 @@ void LiftShootingSystem::dynamicsJacobian(int phase, const VectorNd& x, const Ve
   for (size_t k = 0; k < constraint_count; ++k) {
     const uint64_t bit = k < 64 ? uint64_t(1) << k : ~uint64_t(0);  // > 64: all of them
     for (const unsigned int id : cs.constraints[k]->getBodyIds()) {
-      unsigned int body =
-          model.IsFixedBodyId(id)
-              ? model.mFixedBodies[id - model.fixed_body_discriminator].mMovableParent
-              : id;
+      // A fixed body moves with its movable parent.
+      unsigned int body = model.IsFixedBodyId(id) ? model.GetParentBodyId(id) : id;
       for (; body != 0 && (moved[body] & bit) != bit; body = model.lambda[body])
         moved[body] |= bit;
     }

@@ -4,7 +4,7 @@
 //   lift-study [--case human|exo] [--solver ipopt|slsqp] [--formulation full|compact]
 //              [--quick] [--intervals N1,N2,N3]
 //              [--tolerance 1e-8] [--max-iterations N] [--time-limit S]
-//              [--warm-start DIR] [--out DIR] [--no-plots]
+//              [--cost-scale C] [--warm-start DIR] [--out DIR] [--no-plots]
 //              [--lumbar-coupling dynamics|nodes] [--authors-boundary-conditions]
 //              [--data DIR] [--compare-with DIR] [--ipopt-print-level N]
 #include "lift/analysis.h"
@@ -41,7 +41,8 @@ int usage(const std::string& message) {
          "full|compact]\n"
       << "                  [--quick]\n"
       << "                  [--intervals N1,N2,N3] [--tolerance 1e-8] [--max-iterations N]\n"
-      << "                  [--time-limit S] [--warm-start DIR] [--out DIR] [--no-plots]\n"
+      << "                  [--time-limit S] [--cost-scale C] [--warm-start DIR] [--out DIR]\n"
+      << "                  [--no-plots]\n"
       << "                  [--lumbar-coupling dynamics|nodes] [--authors-boundary-conditions]\n"
       << "                  [--data DIR] [--compare-with DIR]\n";
   return 2;
@@ -142,6 +143,7 @@ int main(int argc, char** argv) {
   std::string data_dir = "../shared/data/stoop2";
   LiftOcpSettings settings;
   ocp::SolverOptions solver_options;
+  double cost_scale = 0.;  // 0: the solver's default
   bool plots = true, quick = false, static_guess = false, tolerance_given = false,
        intervals_given = false, max_iterations_given = false;
   try {
@@ -173,6 +175,10 @@ int main(int argc, char** argv) {
       } else if (arg == "--max-iterations" && has_value) {
         solver_options.max_iterations = static_cast<int>(parseNumber(arg, argv[++i]));
         max_iterations_given = true;
+      } else if (arg == "--cost-scale" && has_value) {
+        cost_scale = parseNumber(arg, argv[++i]);
+        if (!(cost_scale > 0.) || !std::isfinite(cost_scale))
+          return usage("--cost-scale takes a positive number, got '" + std::string(argv[i]) + "'");
       } else if (arg == "--time-limit" && has_value)
         solver_options.max_seconds = parseNumber(arg, argv[++i]);
       else if (arg == "--warm-start" && has_value)
@@ -239,7 +245,22 @@ int main(int argc, char** argv) {
     shooting.integrator.absolute_tolerance = shooting.integrator.relative_tolerance =
         settings.tolerance;
     shooting.threads = settings.threads;
-    ocp::MultipleShootingProblem problem(system, liftPhases(settings), shooting);
+    const std::vector<ocp::PhaseSpec> phases = liftPhases(settings);
+    // SLSQP's quasi-Newton matrix starts as the identity; unscaled, the cost's
+    // curvature in the activations is 0.07 of it, and SLSQP had not converged
+    // from the naive guess in 60 min. Divided by half that curvature (at the
+    // guessed durations), the activations' block starts at twice the identity.
+    // In 30-minute trials the full curvature stalled at a worse point (cost
+    // 0.23596) and 0.43 of it reached the optimum (README). Ipopt: unscaled.
+    if (cost_scale == 0. && solver == "slsqp") {
+      std::vector<double> durations;
+      std::vector<int> intervals;
+      for (const ocp::PhaseSpec& p : phases)
+        durations.push_back(p.duration_guess), intervals.push_back(p.intervals);
+      cost_scale = 0.5 * meanActivationCurvature(durations, intervals);
+    }
+    if (cost_scale > 0.) shooting.cost_scale = cost_scale;
+    ocp::MultipleShootingProblem problem(system, phases, shooting);
     // Guesses and warm starts are full states (nodes.csv is always written in
     // the spec model's coordinates); the compact formulation keeps its part.
     const int nx = 2 * static_cast<int>(spec_system.model().dofCount()), nu = system.controlSize();
@@ -257,20 +278,23 @@ int main(int argc, char** argv) {
               << problem.variableCount() << " variables, " << problem.constraintCount()
               << " constraints, RKF45 tolerance " << settings.tolerance
               << (warm_start.empty() ? ", naive guess (§7.7)" : ", warm start from " + warm_start)
-              << "\n";
+              << ", cost divided by " << shooting.cost_scale << "\n";
     std::cout << " iter        cost    violation       step   time [s]" << std::endl;
-    solver_options.progress = [](const ocp::IterationInfo& it) {
+    // The solvers see the cost divided by cost_scale; we print and save the cost.
+    const double cost_unit = shooting.cost_scale;
+    solver_options.progress = [cost_unit](const ocp::IterationInfo& it) {
       std::cout << std::setw(5) << it.iteration << std::scientific << std::setprecision(4)
-                << std::setw(12) << it.objective << std::setw(13) << it.constraint_violation
-                << std::setw(11) << it.step << std::fixed << std::setprecision(1) << std::setw(10)
-                << it.seconds << std::endl;
+                << std::setw(12) << it.objective * cost_unit << std::setw(13)
+                << it.constraint_violation << std::setw(11) << it.step << std::fixed
+                << std::setprecision(1) << std::setw(10) << it.seconds << std::endl;
     };
     const ocp::SolverResult r = ocp::solve(solver, problem, solver_options);
     const ocp::ShootingTrajectory t = problem.decode(r.x);
     std::cout << std::defaultfloat << std::setprecision(6) << "Solver: " << r.message << "; "
-              << r.iterations << " iterations, " << r.seconds << " s; cost " << r.objective
-              << ", max violation " << r.max_constraint_violation << ", KKT residual "
-              << r.kkt_residual << (r.converged ? " (converged)" : " (NOT converged)") << "\n";
+              << r.iterations << " iterations, " << r.seconds << " s; cost "
+              << r.objective * cost_unit << ", max violation " << r.max_constraint_violation
+              << ", KKT residual " << r.kkt_residual
+              << (r.converged ? " (converged)" : " (NOT converged)") << "\n";
 
     // Node quantities.
     LiftShootingSystem evaluator(spec_system);
@@ -425,7 +449,8 @@ int main(int argc, char** argv) {
         .add("solver_message", r.message)
         .add("iterations", static_cast<double>(r.iterations))
         .add("solve_seconds", r.seconds)
-        .add("cost", r.objective)
+        .add("cost", r.objective * cost_unit)
+        .add("cost_scale", cost_unit)
         .add("max_constraint_violation", r.max_constraint_violation)
         .add("kkt_residual", r.kkt_residual)
         .add("phase_durations_s", t.durations)

@@ -1,7 +1,10 @@
 // The NLopt LD_SLSQP back end. SLSQP is dense (n x n quasi-Newton matrix,
 // dense least-squares subproblems), so it suits compact formulations of a few
 // hundred variables; NLopt may report success with constraints still
-// violated, so the result is re-checked (detail::finishResult).
+// violated, so the result is re-checked (detail::finishResult). NLopt knows
+// only its own stopping tests: our convergence test (feasibility and the KKT
+// residual, as finishResult) is run on the iterates as well, and a stop of
+// NLopt's own before it passes restarts SLSQP from the last iterate.
 #include "solver_common.h"
 
 #include <nlopt.h>
@@ -30,6 +33,11 @@ struct SlsqpContext {
   bool evaluated = false, have_derivatives = false;
   std::chrono::steady_clock::time_point start;
   int objective_calls = 0;
+  // Our convergence test on the iterates: it costs an evaluation and a QR, so
+  // it runs at most once per check_interval seconds (a tenth of the time so far).
+  double next_check = 0.;
+  bool converged_iterate = false;
+  VectorNd converged_x;
 
   /// Evaluates the problem at `point` unless it is the last point (with
   /// derivatives when asked: NLopt asks for none at line-search trial points).
@@ -65,6 +73,29 @@ struct SlsqpContext {
   double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
+  /// Max violation of the rows at the last point (NLopt keeps the bounds).
+  double violation() const {
+    double v = 0.;
+    for (int r : equality_rows)
+      v = std::max(v, std::fabs(g[r] - g_lower[r]));
+    for (int r : upper_rows)
+      v = std::max(v, g[r] - g_upper[r]);
+    for (int r : lower_rows)
+      v = std::max(v, g_lower[r] - g[r]);
+    return v;
+  }
+  /// At an iterate (a point with derivatives): true when it passes the test of
+  /// finishResult, and then it is kept as converged_x.
+  bool passesConvergenceTest(double row_violation) {
+    if (row_violation > options->constraint_tolerance || elapsed() < next_check) return false;
+    const double check_start = elapsed();
+    VectorNd lambda;
+    const VectorNd point = x;
+    const bool passed = kktResidual(*problem, point, lambda) <= options->tolerance;
+    next_check = elapsed() + std::max(10. * (elapsed() - check_start), 0.1 * elapsed());
+    if (passed) converged_iterate = true, converged_x = point;
+    return passed;
+  }
 };
 
 double objective(unsigned n, const double* x, double* grad, void* data) {
@@ -74,18 +105,14 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
     for (unsigned i = 0; i < n; ++i)
       grad[i] = c->gradient[i];
   ++c->objective_calls;
-  if (c->options->progress) {
-    double violation = 0.;
-    for (int r : c->equality_rows)
-      violation = std::max(violation, std::fabs(c->g[r] - c->g_lower[r]));
-    for (int r : c->upper_rows)
-      violation = std::max(violation, c->g[r] - c->g_upper[r]);
-    for (int r : c->lower_rows)
-      violation = std::max(violation, c->g_lower[r] - c->g[r]);
+  const double violation = c->violation();
+  if (c->options->progress)
     c->options->progress({c->objective_calls, c->f, violation, 0., c->elapsed()});
-  }
   c->result->iterations = c->objective_calls;
-  if (interruptRequested()) {
+  if (grad && c->passesConvergenceTest(violation)) {
+    c->result->message = "converged (our test at an iterate)";
+    nlopt_force_stop(c->opt);
+  } else if (interruptRequested()) {
     c->result->interrupted = true;
     c->result->message = "interrupted (Ctrl-C)";
     nlopt_force_stop(c->opt);
@@ -129,34 +156,58 @@ SolverResult solveWithSlsqp(NlpProblem& problem, const SolverOptions& options) {
     if (c.g_upper[r] < kInfinity) c.upper_rows.push_back(r);
     if (c.g_lower[r] > -kInfinity) c.lower_rows.push_back(r);
   }
-  c.opt = nlopt_create(NLOPT_LD_SLSQP, n);
   c.start = std::chrono::steady_clock::now();
   std::vector<double> lo(x_lower.data(), x_lower.data() + n),
       hi(x_upper.data(), x_upper.data() + n);
-  nlopt_set_lower_bounds(c.opt, lo.data());
-  nlopt_set_upper_bounds(c.opt, hi.data());
-  nlopt_set_min_objective(c.opt, objective, &c);
   const std::vector<double> eq_tol(c.equality_rows.size(), options.constraint_tolerance * 0.1);
   const std::vector<double> in_tol(c.upper_rows.size() + c.lower_rows.size(),
                                    options.constraint_tolerance * 0.1);
-  if (!c.equality_rows.empty())
-    nlopt_add_equality_mconstraint(c.opt, static_cast<unsigned>(eq_tol.size()), equalities, &c,
-                                   eq_tol.data());
-  if (!in_tol.empty())
-    nlopt_add_inequality_mconstraint(c.opt, static_cast<unsigned>(in_tol.size()), inequalities, &c,
-                                     in_tol.data());
-  nlopt_set_ftol_rel(c.opt, 1e-14);
-  nlopt_set_xtol_rel(c.opt, 1e-10);
-  nlopt_set_maxeval(c.opt, options.max_iterations);
-  nlopt_set_maxtime(c.opt, options.max_seconds);
+  // One SLSQP run from x within what is left of the limits.
+  const auto run = [&](std::vector<double>& x) {
+    c.opt = nlopt_create(NLOPT_LD_SLSQP, n);
+    nlopt_set_lower_bounds(c.opt, lo.data());
+    nlopt_set_upper_bounds(c.opt, hi.data());
+    nlopt_set_min_objective(c.opt, objective, &c);
+    if (!c.equality_rows.empty())
+      nlopt_add_equality_mconstraint(c.opt, static_cast<unsigned>(eq_tol.size()), equalities, &c,
+                                     eq_tol.data());
+    if (!in_tol.empty())
+      nlopt_add_inequality_mconstraint(c.opt, static_cast<unsigned>(in_tol.size()), inequalities,
+                                       &c, in_tol.data());
+    nlopt_set_ftol_rel(c.opt, 1e-14);
+    nlopt_set_xtol_rel(c.opt, 1e-10);
+    nlopt_set_maxeval(c.opt, std::max(1, options.max_iterations - c.objective_calls));
+    nlopt_set_maxtime(c.opt, std::max(1e-3, options.max_seconds - c.elapsed()));
+    double f = 0.;
+    const nlopt_result status = nlopt_optimize(c.opt, x.data(), &f);
+    nlopt_destroy(c.opt);
+    return status;
+  };
   const VectorNd x0 = problem.initialPoint();
   std::vector<double> x(x0.data(), x0.data() + n);
   for (unsigned i = 0; i < n; ++i)
     x[i] = std::min(std::max(x[i], lo[i]), hi[i]);
-  double f = 0.;
-  const nlopt_result status = nlopt_optimize(c.opt, x.data(), &f);
-  nlopt_destroy(c.opt);
-  result.x = Eigen::Map<const VectorNd>(x.data(), n);
+  // NLopt's own stops (ftol, xtol, roundoff) come before our test passes when
+  // the quasi-Newton matrix has gone stale; SLSQP then restarts from its last
+  // iterate with the identity, a few times while the limits allow.
+  constexpr int kMaxRestarts = 5;
+  int restarts = 0;
+  nlopt_result status = NLOPT_SUCCESS;
+  for (;;) {
+    status = run(x);
+    const bool own_stop = status == NLOPT_SUCCESS || status == NLOPT_FTOL_REACHED ||
+                          status == NLOPT_XTOL_REACHED || status == NLOPT_ROUNDOFF_LIMITED;
+    if (c.converged_iterate || !own_stop || restarts == kMaxRestarts ||
+        c.elapsed() >= options.max_seconds || c.objective_calls >= options.max_iterations)
+      break;
+    VectorNd lambda;
+    const VectorNd point = Eigen::Map<const VectorNd>(x.data(), n);
+    if (constraintViolation(problem, point) <= options.constraint_tolerance &&
+        kktResidual(problem, point, lambda) <= options.tolerance)
+      break;
+    ++restarts;
+  }
+  result.x = c.converged_iterate ? c.converged_x : Eigen::Map<const VectorNd>(x.data(), n);
   result.seconds = c.elapsed();
   if (result.message.empty()) {
     switch (status) {
@@ -184,6 +235,8 @@ SolverResult solveWithSlsqp(NlpProblem& problem, const SolverOptions& options) {
         result.message = "failure (NLopt code " + std::to_string(static_cast<int>(status)) + ")";
     }
   }
+  if (restarts > 0)
+    result.message += "; " + std::to_string(restarts) + (restarts == 1 ? " restart" : " restarts");
   detail::finishResult(problem, options, result);
   return result;
 }

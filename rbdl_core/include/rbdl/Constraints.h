@@ -15,6 +15,7 @@
 #ifndef RBDL_CONSTRAINTSETS_H
 #define RBDL_CONSTRAINTSETS_H
 
+#include <Eigen/LU>
 #include <map>
 #include <memory>
 #include <string>
@@ -186,6 +187,11 @@ struct RBDL_DLLAPI ConstraintSet {
   Math::MatrixNd A;  ///< KKT matrix of the direct method
   Math::VectorNd b;  ///< Right-hand side [tau - C; gamma] of the direct method.
   Math::VectorNd x;  ///< Solution [qdd; -lambda] of the direct method.
+  /// Sinew addition: the LU factors of A from the last direct solve with
+  /// LinearSolverPartialPivLU (ForwardDynamicsConstraintsDirect,
+  /// ComputeConstraintImpulsesDirect), for further solves with the same KKT
+  /// matrix, such as the columns of a dynamics Jacobian. Not set by the other solvers.
+  Eigen::PartialPivLU<Math::MatrixNd> A_lu;
 
   Math::MatrixNd S;  ///< actuated-DoF selection (na x n)
   Math::MatrixNd P;  ///< unactuated-DoF selection (nu x n)

@@ -137,6 +137,18 @@ ocp::ShootingTrajectory liftInitialGuess(const ocp::MultipleShootingProblem& pro
 /// The phases of §7.2 with the settings' interval counts.
 std::vector<ocp::PhaseSpec> liftPhases(const LiftOcpSettings& settings);
 
+/// The mean over the nodes of the cost's second derivative in one node
+/// activation, in s (the cost 1/4 * integral of a^2 dt is in s). With the
+/// controls linear on each interval it is (h_before + h_after) / 6 at a node,
+/// h the lengths (s) of the intervals next to it, for `durations` (s) split
+/// into `intervals` equal intervals per phase. SLSQP's quasi-Newton matrix
+/// starts as the identity; lift-study divides the cost by this value
+/// (ShootingOptions::cost_scale) so that the activations' block starts right.
+/// Throws RBDLSizeMismatchError when the sizes differ and
+/// RBDLInvalidParameterError for a phase without intervals or a duration <= 0.
+double meanActivationCurvature(const std::vector<double>& durations,
+                               const std::vector<int>& intervals);
+
 }  // namespace lift
 }  // namespace sinew
 
