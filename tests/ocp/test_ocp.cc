@@ -207,16 +207,20 @@ TEST(NlpSolvers, FreeDurationsOfTwoPhases) {
 }
 
 // The SLSQP back end runs our convergence test on the iterates, and restarts
-// SLSQP when NLopt stops on its own tests first. Here no iterate can pass a
-// KKT tolerance of 1e-14: SLSQP stops on its objective-change test, restarts
-// five times and reports the last iterate as not converged.
+// SLSQP when NLopt stops on its own tests first. The tests are spaced in
+// time, so which of the two ends a solve depends on the machine's speed (the
+// sanitizer build restarted three times here): either way it converges. With
+// a KKT tolerance of 1e-14 no iterate can pass: SLSQP stops on its
+// objective-change test, restarts five times and reports not converged.
 TEST(NlpSolvers, SlsqpStopsOnOurTestOrRestarts) {
   const double T = std::pow(36., 0.25);
   MultipleShootingProblem ocp(DoubleIntegrator(1.),
                               {{"first", 4, 1.0, 0.3, 3.0}, {"second", 4, 1.0, 0.3, 3.0}});
   const SolverResult r = solve("slsqp", ocp, SolverOptions());
   EXPECT_TRUE(r.converged) << r.message << " kkt " << r.kkt_residual;
-  EXPECT_EQ(r.message, "converged (our test at an iterate)");
+  EXPECT_TRUE(r.message.rfind("converged (our test at an iterate)", 0) == 0 ||
+              r.message.find("restart") != std::string::npos)
+      << r.message;
   EXPECT_NEAR(r.objective, 12. / (T * T * T) + T, 1e-8);
 
   SolverOptions strict;
