@@ -34,7 +34,8 @@ struct SlsqpContext {
   std::chrono::steady_clock::time_point start;
   int objective_calls = 0;
   // Our convergence test on the iterates: it costs an evaluation and a QR, so
-  // it runs at most once per check_interval seconds (a tenth of the time so far).
+  // the next one waits until next_check (s since start): a tenth of the time so
+  // far, or ten times the test's own cost if that is longer.
   double next_check = 0.;
   bool converged_iterate = false;
   VectorNd converged_x;
