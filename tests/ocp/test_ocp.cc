@@ -4,6 +4,8 @@
 #include "error_message.h"
 
 #include <gtest/gtest.h>
+
+#include <iostream>
 #include <ocp/multiple_shooting.h>
 #include <ocp/nlp.h>
 #include <rbdl/rbdl_errors.h>
@@ -222,6 +224,12 @@ TEST(NlpSolvers, SlsqpStopsOnOurTestOrRestarts) {
               r.message.find("restart") != std::string::npos)
       << r.message;
   EXPECT_NEAR(r.objective, 12. / (T * T * T) + T, 1e-8);
+  // The test runs at counted iterates, not timed ones: a second solve takes the same path.
+  const SolverResult again = solve("slsqp", ocp, SolverOptions());
+  EXPECT_EQ(again.message, r.message);
+  EXPECT_EQ(again.evaluations, r.evaluations);
+  EXPECT_EQ(again.iterations, r.iterations);
+  std::cout << "SLSQP: " << r.message << ", " << r.iterations << " objective calls\n";
 
   SolverOptions strict;
   strict.tolerance = 1e-14;

@@ -39,12 +39,7 @@ InterruptGuard::~InterruptGuard() {
 }
 }  // namespace detail
 
-namespace {
-
-struct Evaluation {
-  double f;
-  VectorNd gradient, g, jacobian;
-};
+namespace detail {
 
 Evaluation evaluateAt(NlpProblem& problem, const VectorNd& x) {
   Evaluation e;
@@ -52,33 +47,33 @@ Evaluation evaluateAt(NlpProblem& problem, const VectorNd& x) {
   return e;
 }
 
-}  // namespace
+Bounds boundsOf(NlpProblem& problem) {
+  Bounds b;
+  problem.bounds(b.x_lower, b.x_upper, b.g_lower, b.g_upper);
+  return b;
+}
 
-double constraintViolation(NlpProblem& problem, const VectorNd& x) {
-  VectorNd xl, xu, gl, gu;
-  problem.bounds(xl, xu, gl, gu);
-  const Evaluation e = evaluateAt(problem, x);
+double violation(const Bounds& b, const VectorNd& x, const VectorNd& g) {
   double v = 0.;
   for (Eigen::Index i = 0; i < x.size(); ++i)
-    v = std::max({v, xl[i] - x[i], x[i] - xu[i]});
-  for (Eigen::Index i = 0; i < e.g.size(); ++i)
-    v = std::max({v, gl[i] - e.g[i], e.g[i] - gu[i]});
+    v = std::max({v, b.x_lower[i] - x[i], x[i] - b.x_upper[i]});
+  for (Eigen::Index i = 0; i < g.size(); ++i)
+    v = std::max({v, b.g_lower[i] - g[i], g[i] - b.g_upper[i]});
   return v;
 }
 
-double kktResidual(NlpProblem& problem, const VectorNd& x, VectorNd& lambda) {
-  VectorNd xl, xu, gl, gu;
-  problem.bounds(xl, xu, gl, gu);
-  const Evaluation e = evaluateAt(problem, x);
+double kktResidual(NlpProblem& problem, const Bounds& b, const VectorNd& x, const Evaluation& e,
+                   VectorNd& lambda) {
   std::vector<int> rows, cols;
   problem.jacobianStructure(rows, cols);
   const int n = problem.variableCount(), m = problem.constraintCount();
   constexpr double kActive = 1e-6;
   std::vector<int> free_vars, active_rows;
   for (int i = 0; i < n; ++i)
-    if (x[i] > xl[i] + 1e-8 && x[i] < xu[i] - 1e-8) free_vars.push_back(i);
+    if (x[i] > b.x_lower[i] + 1e-8 && x[i] < b.x_upper[i] - 1e-8) free_vars.push_back(i);
   for (int r = 0; r < m; ++r)
-    if (gl[r] == gu[r] || e.g[r] <= gl[r] + kActive || e.g[r] >= gu[r] - kActive)
+    if (b.g_lower[r] == b.g_upper[r] || e.g[r] <= b.g_lower[r] + kActive ||
+        e.g[r] >= b.g_upper[r] - kActive)
       active_rows.push_back(r);
   std::vector<int> var_pos(n, -1), row_pos(m, -1);
   for (size_t k = 0; k < free_vars.size(); ++k)
@@ -106,6 +101,26 @@ double kktResidual(NlpProblem& problem, const VectorNd& x, VectorNd& lambda) {
   return residual / std::max(1., e.gradient.cwiseAbs().maxCoeff());
 }
 
+ConvergenceCheck checkConvergence(NlpProblem& problem, const SolverOptions& options,
+                                  const Bounds& b, const VectorNd& x, const Evaluation& e) {
+  ConvergenceCheck c;
+  c.violation = violation(b, x, e.g);
+  c.kkt_residual = kktResidual(problem, b, x, e, c.multipliers);
+  c.passed = c.violation <= options.constraint_tolerance && c.kkt_residual <= options.tolerance;
+  return c;
+}
+
+}  // namespace detail
+
+double constraintViolation(NlpProblem& problem, const VectorNd& x) {
+  return detail::violation(detail::boundsOf(problem), x, detail::evaluateAt(problem, x).g);
+}
+
+double kktResidual(NlpProblem& problem, const VectorNd& x, VectorNd& lambda) {
+  return detail::kktResidual(problem, detail::boundsOf(problem), x, detail::evaluateAt(problem, x),
+                             lambda);
+}
+
 double kktResidual(NlpProblem& problem, const VectorNd& x, const VectorNd& lambda,
                    const VectorNd& z) {
   const int n = problem.variableCount(), m = problem.constraintCount();
@@ -117,7 +132,7 @@ double kktResidual(NlpProblem& problem, const VectorNd& x, const VectorNd& lambd
   }
   VectorNd xl, xu, gl, gu;
   problem.bounds(xl, xu, gl, gu);
-  const Evaluation e = evaluateAt(problem, x);
+  const detail::Evaluation e = detail::evaluateAt(problem, x);
   std::vector<int> rows, cols;
   problem.jacobianStructure(rows, cols);
   VectorNd stationarity = e.gradient + z;
@@ -149,10 +164,12 @@ SolverResult solve(const std::string& solver, NlpProblem& problem, const SolverO
 
 namespace detail {
 void finishResult(NlpProblem& problem, const SolverOptions& options, SolverResult& result) {
-  Evaluation e = evaluateAt(problem, result.x);
+  const Evaluation e = evaluateAt(problem, result.x);
+  const ConvergenceCheck check = checkConvergence(problem, options, boundsOf(problem), result.x, e);
   result.objective = e.f;
-  result.max_constraint_violation = constraintViolation(problem, result.x);
-  result.kkt_residual = kktResidual(problem, result.x, result.constraint_multipliers);
+  result.max_constraint_violation = check.violation;
+  result.kkt_residual = check.kkt_residual;
+  result.constraint_multipliers = check.multipliers;
   // The back end's multipliers are a second certificate; the better one counts.
   if (result.solver_constraint_multipliers.size() == problem.constraintCount() &&
       result.solver_bound_multipliers.size() == problem.variableCount()) {

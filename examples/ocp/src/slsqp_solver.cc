@@ -9,9 +9,8 @@
 
 #include <nlopt.h>
 
+#include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <limits>
 
 namespace sinew {
 namespace ocp {
@@ -26,17 +25,18 @@ struct SlsqpContext {
   SolverResult* result;
   nlopt_opt opt;
   std::vector<int> rows, cols;
-  VectorNd g_lower, g_upper;
+  detail::Bounds bounds;
   std::vector<int> equality_rows, upper_rows, lower_rows;  // g = gl; g <= gu; gl <= g
-  VectorNd x, gradient, g, jacobian;
-  double f = 0.;
+  VectorNd x;
+  detail::Evaluation e;  // at x
   bool evaluated = false, have_derivatives = false;
   std::chrono::steady_clock::time_point start;
-  int objective_calls = 0;
-  // Our convergence test on the iterates: it costs an evaluation and a QR, so
-  // the next one waits until next_check (s since start): a tenth of the time so
-  // far, or ten times the test's own cost if that is longer.
-  double next_check = 0.;
+  int objective_calls = 0, iterates = 0;  // calls with and without derivatives; with them
+  // Our convergence test on the iterates costs a dense QR of the active rows'
+  // Jacobian, so it runs only at every kCheckSpacing-th feasible iterate:
+  // counted, not timed, so that a run takes the same path on any machine.
+  static constexpr int kCheckSpacing = 5;
+  int next_check = 0;  // in iterates
   bool converged_iterate = false;
   VectorNd converged_x;
 
@@ -47,9 +47,9 @@ struct SlsqpContext {
     if (evaluated && p == x && (have_derivatives || !derivatives)) return;
     x = p;
     if (derivatives)
-      problem->evaluate(x, f, gradient, g, jacobian);
+      problem->evaluate(x, e.f, e.gradient, e.g, e.jacobian);
     else
-      problem->evaluateValues(x, f, g);
+      problem->evaluateValues(x, e.f, e.g);
     ++result->evaluations;
     evaluated = true, have_derivatives = derivatives;
   }
@@ -57,9 +57,9 @@ struct SlsqpContext {
   void rowsOut(const std::vector<int>& which, const VectorNd& bound, double sign, unsigned n,
                double* out, double* grad) const {
     const size_t m = which.size();
-    std::vector<int> position(static_cast<size_t>(g.size()), -1);
+    std::vector<int> position(static_cast<size_t>(e.g.size()), -1);
     for (size_t k = 0; k < m; ++k) {
-      out[k] = sign * (g[which[k]] - bound[which[k]]);
+      out[k] = sign * (e.g[which[k]] - bound[which[k]]);
       position[static_cast<size_t>(which[k])] = static_cast<int>(k);
     }
     if (!grad) return;
@@ -68,34 +68,20 @@ struct SlsqpContext {
       const int p = position[static_cast<size_t>(rows[k])];
       if (p >= 0)
         grad[static_cast<size_t>(p) * n + static_cast<size_t>(cols[k])] +=
-            sign * jacobian[static_cast<Eigen::Index>(k)];
+            sign * e.jacobian[static_cast<Eigen::Index>(k)];
     }
   }
   double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
-  /// Max violation of the rows at the last point (NLopt keeps the bounds).
-  double violation() const {
-    double v = 0.;
-    for (int r : equality_rows)
-      v = std::max(v, std::fabs(g[r] - g_lower[r]));
-    for (int r : upper_rows)
-      v = std::max(v, g[r] - g_upper[r]);
-    for (int r : lower_rows)
-      v = std::max(v, g_lower[r] - g[r]);
-    return v;
-  }
-  /// At an iterate (a point with derivatives): true when it passes the test of
-  /// finishResult, and then it is kept as converged_x.
-  bool passesConvergenceTest(double row_violation) {
-    if (row_violation > options->constraint_tolerance || elapsed() < next_check) return false;
-    const double check_start = elapsed();
-    VectorNd lambda;
-    const VectorNd point = x;
-    const bool passed = kktResidual(*problem, point, lambda) <= options->tolerance;
-    next_check = elapsed() + std::max(10. * (elapsed() - check_start), 0.1 * elapsed());
-    if (passed) converged_iterate = true, converged_x = point;
-    return passed;
+  /// At an iterate (the last point, with derivatives) whose violation is
+  /// `violation`: true when it passes our test, and then it is kept as converged_x.
+  bool passesConvergenceTest(double violation) {
+    if (violation > options->constraint_tolerance || iterates < next_check) return false;
+    next_check = iterates + kCheckSpacing;
+    if (!detail::checkConvergence(*problem, *options, bounds, x, e).passed) return false;
+    converged_iterate = true, converged_x = x;
+    return true;
   }
 };
 
@@ -104,11 +90,12 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
   c->update(n, x, grad != nullptr);
   if (grad)
     for (unsigned i = 0; i < n; ++i)
-      grad[i] = c->gradient[i];
+      grad[i] = c->e.gradient[i];
   ++c->objective_calls;
-  const double violation = c->violation();
+  if (grad) ++c->iterates;
+  const double violation = detail::violation(c->bounds, c->x, c->e.g);
   if (c->options->progress)
-    c->options->progress({c->objective_calls, c->f, violation, 0., c->elapsed()});
+    c->options->progress({c->objective_calls, c->e.f, violation, 0., c->elapsed()});
   c->result->iterations = c->objective_calls;
   if (grad && c->passesConvergenceTest(violation)) {
     c->result->message = "converged (our test at an iterate)";
@@ -118,22 +105,23 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
     c->result->message = "interrupted (Ctrl-C)";
     nlopt_force_stop(c->opt);
   }
-  return c->f;
+  return c->e.f;
 }
 
 void equalities(unsigned m, double* out, unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<SlsqpContext*>(data);
   c->update(n, x, grad != nullptr);
   (void)m;
-  c->rowsOut(c->equality_rows, c->g_lower, 1., n, out, grad);
+  c->rowsOut(c->equality_rows, c->bounds.g_lower, 1., n, out, grad);
 }
 
 void inequalities(unsigned m, double* out, unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<SlsqpContext*>(data);
   c->update(n, x, grad != nullptr);
   const size_t upper = c->upper_rows.size();
-  c->rowsOut(c->upper_rows, c->g_upper, 1., n, out, grad);
-  c->rowsOut(c->lower_rows, c->g_lower, -1., n, out + upper, grad ? grad + upper * n : nullptr);
+  c->rowsOut(c->upper_rows, c->bounds.g_upper, 1., n, out, grad);
+  c->rowsOut(c->lower_rows, c->bounds.g_lower, -1., n, out + upper,
+             grad ? grad + upper * n : nullptr);
   (void)m;
 }
 
@@ -146,20 +134,20 @@ SolverResult solveWithSlsqp(NlpProblem& problem, const SolverOptions& options) {
   const unsigned n = static_cast<unsigned>(problem.variableCount());
   SlsqpContext c;
   c.problem = &problem, c.options = &options, c.result = &result;
-  VectorNd x_lower, x_upper;
-  problem.bounds(x_lower, x_upper, c.g_lower, c.g_upper);
+  c.bounds = detail::boundsOf(problem);
+  const detail::Bounds& b = c.bounds;
   problem.jacobianStructure(c.rows, c.cols);
   for (int r = 0; r < problem.constraintCount(); ++r) {
-    if (c.g_lower[r] == c.g_upper[r]) {
+    if (b.g_lower[r] == b.g_upper[r]) {
       c.equality_rows.push_back(r);
       continue;
     }
-    if (c.g_upper[r] < kInfinity) c.upper_rows.push_back(r);
-    if (c.g_lower[r] > -kInfinity) c.lower_rows.push_back(r);
+    if (b.g_upper[r] < kInfinity) c.upper_rows.push_back(r);
+    if (b.g_lower[r] > -kInfinity) c.lower_rows.push_back(r);
   }
   c.start = std::chrono::steady_clock::now();
-  std::vector<double> lo(x_lower.data(), x_lower.data() + n),
-      hi(x_upper.data(), x_upper.data() + n);
+  std::vector<double> lo(b.x_lower.data(), b.x_lower.data() + n),
+      hi(b.x_upper.data(), b.x_upper.data() + n);
   const std::vector<double> eq_tol(c.equality_rows.size(), options.constraint_tolerance * 0.1);
   const std::vector<double> in_tol(c.upper_rows.size() + c.lower_rows.size(),
                                    options.constraint_tolerance * 0.1);
@@ -201,10 +189,9 @@ SolverResult solveWithSlsqp(NlpProblem& problem, const SolverOptions& options) {
     if (c.converged_iterate || !own_stop || restarts == kMaxRestarts ||
         c.elapsed() >= options.max_seconds || c.objective_calls >= options.max_iterations)
       break;
-    VectorNd lambda;
     const VectorNd point = Eigen::Map<const VectorNd>(x.data(), n);
-    if (constraintViolation(problem, point) <= options.constraint_tolerance &&
-        kktResidual(problem, point, lambda) <= options.tolerance)
+    if (detail::checkConvergence(problem, options, b, point, detail::evaluateAt(problem, point))
+            .passed)
       break;
     ++restarts;
   }

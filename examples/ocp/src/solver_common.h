@@ -20,6 +20,36 @@ class InterruptGuard {
   void (*previous_)(int);
 };
 
+/// The problem's values and derivatives at one point.
+struct Evaluation {
+  double f = 0.;
+  VectorNd gradient, g, jacobian;
+};
+Evaluation evaluateAt(NlpProblem& problem, const VectorNd& x);
+
+/// The variable and row bounds of a problem.
+struct Bounds {
+  VectorNd x_lower, x_upper, g_lower, g_upper;
+};
+Bounds boundsOf(NlpProblem& problem);
+
+/// Max violation of the bounds at x and of the rows at their values g.
+double violation(const Bounds& b, const VectorNd& x, const VectorNd& g);
+
+/// kktResidual(problem, x, lambda) on the evaluation e at x (no new evaluation).
+double kktResidual(NlpProblem& problem, const Bounds& b, const VectorNd& x, const Evaluation& e,
+                   VectorNd& lambda);
+
+/// Our convergence test at x: violation <= constraint_tolerance and the KKT
+/// residual with least-squares multipliers <= tolerance, on the evaluation e at x.
+struct ConvergenceCheck {
+  double violation = 0., kkt_residual = 0.;
+  VectorNd multipliers;
+  bool passed = false;
+};
+ConvergenceCheck checkConvergence(NlpProblem& problem, const SolverOptions& options,
+                                  const Bounds& b, const VectorNd& x, const Evaluation& e);
+
 /// Objective, violation, KKT residual and multipliers of result.x; sets converged.
 void finishResult(NlpProblem& problem, const SolverOptions& options, SolverResult& result);
 
