@@ -209,9 +209,8 @@ TEST(NlpSolvers, FreeDurationsOfTwoPhases) {
 }
 
 // The SLSQP back end runs our convergence test on the iterates, and restarts
-// SLSQP when NLopt stops on its own tests first. The tests are spaced in
-// time, so which of the two ends a solve depends on the machine's speed (the
-// sanitizer build restarted three times here): either way it converges. With
+// SLSQP when NLopt stops on its own tests first; either way it converges. The
+// tests are spaced by counted iterates, so a second solve takes the same path. With
 // a KKT tolerance of 1e-14 no iterate can pass: SLSQP stops on its
 // objective-change test, restarts five times and reports not converged.
 TEST(NlpSolvers, SlsqpStopsOnOurTestOrRestarts) {

@@ -101,12 +101,16 @@ double kktResidual(NlpProblem& problem, const Bounds& b, const VectorNd& x, cons
   return residual / std::max(1., e.gradient.cwiseAbs().maxCoeff());
 }
 
+bool meetsTolerances(const SolverOptions& options, double violation, double kkt_residual) {
+  return violation <= options.constraint_tolerance && kkt_residual <= options.tolerance;
+}
+
 ConvergenceCheck checkConvergence(NlpProblem& problem, const SolverOptions& options,
                                   const Bounds& b, const VectorNd& x, const Evaluation& e) {
   ConvergenceCheck c;
   c.violation = violation(b, x, e.g);
   c.kkt_residual = kktResidual(problem, b, x, e, c.multipliers);
-  c.passed = c.violation <= options.constraint_tolerance && c.kkt_residual <= options.tolerance;
+  c.passed = meetsTolerances(options, c.violation, c.kkt_residual);
   return c;
 }
 
@@ -130,9 +134,14 @@ double kktResidual(NlpProblem& problem, const VectorNd& x, const VectorNd& lambd
         << x.size() << ", " << z.size() << " and " << lambda.size();
     throw RigidBodyDynamics::Errors::RBDLSizeMismatchError(msg.str());
   }
-  VectorNd xl, xu, gl, gu;
-  problem.bounds(xl, xu, gl, gu);
-  const detail::Evaluation e = detail::evaluateAt(problem, x);
+  return detail::kktResidual(problem, detail::boundsOf(problem), x, detail::evaluateAt(problem, x),
+                             lambda, z);
+}
+
+namespace detail {
+double kktResidual(NlpProblem& problem, const Bounds& b, const VectorNd& x, const Evaluation& e,
+                   const VectorNd& lambda, const VectorNd& z) {
+  const int n = problem.variableCount(), m = problem.constraintCount();
   std::vector<int> rows, cols;
   problem.jacobianStructure(rows, cols);
   VectorNd stationarity = e.gradient + z;
@@ -146,14 +155,16 @@ double kktResidual(NlpProblem& problem, const VectorNd& x, const VectorNd& lambd
   };
   double complementarity = 0.;
   for (int r = 0; r < m; ++r)
-    if (gl[r] != gu[r])
-      complementarity =
-          std::max(complementarity, std::fabs(lambda[r]) * distance(e.g[r], gl[r], gu[r]));
+    if (b.g_lower[r] != b.g_upper[r])
+      complementarity = std::max(
+          complementarity, std::fabs(lambda[r]) * distance(e.g[r], b.g_lower[r], b.g_upper[r]));
   for (int i = 0; i < n; ++i)
-    complementarity = std::max(complementarity, std::fabs(z[i]) * distance(x[i], xl[i], xu[i]));
+    complementarity =
+        std::max(complementarity, std::fabs(z[i]) * distance(x[i], b.x_lower[i], b.x_upper[i]));
   return std::max(stationarity.cwiseAbs().maxCoeff(), complementarity) /
          std::max(1., e.gradient.cwiseAbs().maxCoeff());
 }
+}  // namespace detail
 
 SolverResult solve(const std::string& solver, NlpProblem& problem, const SolverOptions& options) {
   if (solver == "ipopt") return solveWithIpopt(problem, options);
@@ -165,7 +176,8 @@ SolverResult solve(const std::string& solver, NlpProblem& problem, const SolverO
 namespace detail {
 void finishResult(NlpProblem& problem, const SolverOptions& options, SolverResult& result) {
   const Evaluation e = evaluateAt(problem, result.x);
-  const ConvergenceCheck check = checkConvergence(problem, options, boundsOf(problem), result.x, e);
+  const Bounds b = boundsOf(problem);
+  const ConvergenceCheck check = checkConvergence(problem, options, b, result.x, e);
   result.objective = e.f;
   result.max_constraint_violation = check.violation;
   result.kkt_residual = check.kkt_residual;
@@ -173,15 +185,17 @@ void finishResult(NlpProblem& problem, const SolverOptions& options, SolverResul
   // The back end's multipliers are a second certificate; the better one counts.
   if (result.solver_constraint_multipliers.size() == problem.constraintCount() &&
       result.solver_bound_multipliers.size() == problem.variableCount()) {
-    const double with_solver = kktResidual(problem, result.x, result.solver_constraint_multipliers,
-                                           result.solver_bound_multipliers);
+    const double with_solver =
+        kktResidual(problem, b, result.x, e, result.solver_constraint_multipliers,
+                    result.solver_bound_multipliers);
     if (with_solver < result.kkt_residual) {
       result.kkt_residual = with_solver;
       result.constraint_multipliers = result.solver_constraint_multipliers;
     }
   }
-  result.converged = result.max_constraint_violation <= options.constraint_tolerance &&
-                     result.kkt_residual <= options.tolerance && !result.interrupted;
+  result.converged =
+      meetsTolerances(options, result.max_constraint_violation, result.kkt_residual) &&
+      !result.interrupted;
 }
 }  // namespace detail
 

@@ -32,9 +32,10 @@ struct SlsqpContext {
   bool evaluated = false, have_derivatives = false;
   std::chrono::steady_clock::time_point start;
   int objective_calls = 0, iterates = 0;  // calls with and without derivatives; with them
-  // Our convergence test on the iterates costs a dense QR of the active rows'
-  // Jacobian, so it runs only at every kCheckSpacing-th feasible iterate:
-  // counted, not timed, so that a run takes the same path on any machine.
+  // Our convergence test on the iterates (objective calls with derivatives)
+  // costs a dense QR of the active rows' Jacobian, so after one it waits
+  // kCheckSpacing iterates for the next feasible one: counted, not timed, so
+  // that a run takes the same path however fast the machine is.
   static constexpr int kCheckSpacing = 5;
   int next_check = 0;  // in iterates
   bool converged_iterate = false;
@@ -189,8 +190,11 @@ SolverResult solveWithSlsqp(NlpProblem& problem, const SolverOptions& options) {
     if (c.converged_iterate || !own_stop || restarts == kMaxRestarts ||
         c.elapsed() >= options.max_seconds || c.objective_calls >= options.max_iterations)
       break;
+    // NLopt's final point is usually the last one evaluated with derivatives.
     const VectorNd point = Eigen::Map<const VectorNd>(x.data(), n);
-    if (detail::checkConvergence(problem, options, b, point, detail::evaluateAt(problem, point))
+    const bool evaluated = c.evaluated && c.have_derivatives && c.x == point;
+    if (detail::checkConvergence(problem, options, b, point,
+                                 evaluated ? c.e : detail::evaluateAt(problem, point))
             .passed)
       break;
     ++restarts;

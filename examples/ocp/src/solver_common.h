@@ -40,6 +40,13 @@ double violation(const Bounds& b, const VectorNd& x, const VectorNd& g);
 double kktResidual(NlpProblem& problem, const Bounds& b, const VectorNd& x, const Evaluation& e,
                    VectorNd& lambda);
 
+/// The same at given multipliers (kktResidual(problem, x, lambda, z)), on the evaluation e at x.
+double kktResidual(NlpProblem& problem, const Bounds& b, const VectorNd& x, const Evaluation& e,
+                   const VectorNd& lambda, const VectorNd& z);
+
+/// violation <= options.constraint_tolerance and kkt_residual <= options.tolerance.
+bool meetsTolerances(const SolverOptions& options, double violation, double kkt_residual);
+
 /// Our convergence test at x: violation <= constraint_tolerance and the KKT
 /// residual with least-squares multipliers <= tolerance, on the evaluation e at x.
 struct ConvergenceCheck {

@@ -88,7 +88,8 @@ double constraintViolation(NlpProblem& problem, const VectorNd& x);
 /// The first-order optimality residual at x with least-squares multipliers:
 /// min over (lambda, bound multipliers) of the inf-norm of grad f + J^T lambda
 /// - z, with z only on variables at (within 1e-8 of) a bound and lambda only
-/// on active inequality rows, relative to max(1, |grad f|). Writes lambda.
+/// on equality rows and active inequality rows, relative to max(1, |grad f|).
+/// Writes lambda.
 double kktResidual(NlpProblem& problem, const VectorNd& x, VectorNd& lambda);
 
 /// The first-order residual at x with given multipliers (lambda for the rows,
