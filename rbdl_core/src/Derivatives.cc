@@ -283,4 +283,62 @@ void ForwardDynamicsDerivatives(Model& model, const VectorNd& Q, const VectorNd&
                              dqddot_dqdot, dqddot_dtau, f_ext);
 }
 
+// Point kinematics in base coordinates: p moves with body k, v_k = [w; v_O] and
+// a_k = [alpha; a_O] are its spatial velocity and acceleration (a_0 = 0), so
+//   v_p = v_O + w x p,   a_p = a_O + alpha x p + w x v_p   (Featherstone eq. 2.38).
+// For DoF j of an ancestor (or k's own) joint, with body b and parent lambda,
+// the identities of the header comment give
+//   dp/dq_j = S_j at p,  dv_k/dq_j = S_j x v_k - w_j,
+//   da_k/dq_j = S_j x a_k + v_k x w_j + c_j,
+//   dv_k/dqdot_j = S_j,  da_k/dqdot_j = v_b x S_j + S_j x (v_k - v_lambda),
+// and the chain rule through the two point formulas does the rest.
+void CalcPointAccelerationDerivatives(const Model& model, Data& data, const VectorNd& Q,
+                                      const VectorNd& QDot, const VectorNd& QDDot,
+                                      unsigned int body_id, const Vector3d& point_position,
+                                      MatrixNd& dv_dq, MatrixNd& da_dq, MatrixNd& da_dqdot) {
+  const char* fn = "CalcPointAccelerationDerivatives";
+  checkInputs(fn, model, Q, QDot, QDDot, "QDDot", nullptr);
+  Internal::checkBodyId(fn, model, body_id);
+  const Eigen::Index n = model.qdot_size;
+  for (MatrixNd* m : {&dv_dq, &da_dq, &da_dqdot}) {
+    if (m->rows() != 3 || m->cols() != n) m->resize(3, n);
+    m->setZero();
+  }
+  UpdateKinematicsCustom<double>(model, data, &Q, &QDot, &QDDot);
+  const unsigned int k = Internal::movableBodyOf(model, body_id);
+  const Vector3d p =
+      CalcBodyToBaseCoordinates<double>(model, data, Q, body_id, point_position, false);
+  const auto world = [&data](unsigned int i, const SpatialVector& body_vector) {
+    return i == 0 ? SpatialVector(SpatialVector::Zero())
+                  : SpatialVector(data.X_base[i].inverse().apply(body_vector));
+  };
+  const auto at_point = [&p](const SpatialVector& m) -> Vector3d {
+    return m.tail<3>() + m.head<3>().cross(p);
+  };
+  const SpatialVector v_k = world(k, data.v[k]), a_k = world(k, data.a[k]);
+  const Vector3d omega = v_k.head<3>(), alpha = a_k.head<3>(), v_p = at_point(v_k);
+  for (unsigned int b = k; b != 0; b = model.lambda[b]) {
+    const unsigned int parent = model.lambda[b];
+    const SpatialTransform to_world = data.X_base[b].inverse();
+    worldMotionSubspace(model, data, b, to_world);
+    const SpatialVector v_b = to_world.apply(data.v[b]);
+    const SpatialVector v_parent = world(parent, data.v[parent]),
+                        a_parent = world(parent, data.a[parent]);
+    for (unsigned int d = 0; d < model.mJoints[b].mDoFCount; ++d) {
+      const unsigned int j = model.mJoints[b].q_index + d;
+      const SpatialVector S = data.derivative_work.S.col(j);
+      const SpatialVector w_j = crossm(S, v_parent);
+      const SpatialVector c_j = crossm(w_j, v_parent) - crossm(S, a_parent);
+      const Vector3d dp = at_point(S);
+      const SpatialVector dv = crossm(S, v_k) - w_j;
+      const SpatialVector da = crossm(S, a_k) + crossm(v_k, w_j) + c_j;
+      const Vector3d dv_p = at_point(dv) + omega.cross(dp);
+      dv_dq.col(j) = dv_p;
+      da_dq.col(j) = at_point(da) + alpha.cross(dp) + dv.head<3>().cross(v_p) + omega.cross(dv_p);
+      const SpatialVector da_rate = crossm(v_b, S) + crossm(S, SpatialVector(v_k - v_parent));
+      da_dqdot.col(j) = at_point(da_rate) + S.head<3>().cross(v_p) + omega.cross(dp);
+    }
+  }
+}
+
 }  // namespace RigidBodyDynamics

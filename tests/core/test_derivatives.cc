@@ -4,6 +4,7 @@
 // differences along the body-frame rotation; bad input.
 #include <rbdl/Derivatives.h>
 #include <rbdl/tpl/DynamicsTpl.h>
+#include <rbdl/tpl/KinematicsTpl.h>
 
 #include "autodiff_helpers.h"
 #include "test_helpers.h"
@@ -139,6 +140,55 @@ TEST(Derivatives, QuaternionJointsMatchTangentCentralDifferences) {
     EXPECT_LT(relativeError(dq, dq_ref), 1e-7) << "seed " << s;
     EXPECT_LT(relativeError(fq, fq_ref), 1e-7) << "seed " << s;
   }
+}
+
+// Every body (a fixed one too) and a point off its origin, against AD of the
+// templated CalcPointVelocity / CalcPointAcceleration in (q, qdot, qddot).
+TEST(Derivatives, PointAccelerationMatchesAutomaticDifferentiation) {
+  for (const auto& named : coordinateModels()) {
+    const Model& model = named.second;
+    const int n = static_cast<int>(model.qdot_size), vars = 3 * n;
+    std::mt19937 rng(13);
+    const VectorNd q = randomQ(model, rng), qd = randomVector(n, rng, 2.),
+                   qdd = randomVector(n, rng, 3.);
+    std::vector<unsigned int> bodies;
+    for (unsigned int b = 1; b < model.mBodies.size(); ++b)
+      bodies.push_back(b);
+    for (unsigned int f = 0; f < model.mFixedBodies.size(); ++f)
+      bodies.push_back(model.fixed_body_discriminator + f);
+    for (unsigned int body : bodies) {
+      const Vector3d point(randomVector(3, rng, 0.5));
+      DataTpl<AD> data_ad(model);
+      const VectorAD q_ad = seed(q, vars, 0), qd_ad = seed(qd, vars, n),
+                     qdd_ad = seed(qdd, vars, 2 * n);
+      const Eigen::Matrix<AD, 3, 1> point_ad = constant(point, vars);
+      const VectorAD v_ad = CalcPointVelocity<AD>(model, data_ad, q_ad, qd_ad, body, point_ad);
+      const VectorAD a_ad =
+          CalcPointAcceleration<AD>(model, data_ad, q_ad, qd_ad, qdd_ad, body, point_ad);
+      const MatrixNd Jv = jacobian(v_ad, vars), Ja = jacobian(a_ad, vars);
+
+      Data data(model);
+      MatrixNd dv_dq, da_dq, da_dqd, J = MatrixNd::Zero(3, n);
+      CalcPointAccelerationDerivatives(model, data, q, qd, qdd, body, point, dv_dq, da_dq, da_dqd);
+      CalcPointJacobian<double>(model, data, q, body, point, J, true);
+      const std::string where = named.first + " body " + std::to_string(body);
+      EXPECT_LT(relativeError(dv_dq, Jv.leftCols(n)), 1e-9) << where << " dv/dq";
+      EXPECT_LT(relativeError(J, Jv.middleCols(n, n)), 1e-9) << where << " dv/dqdot";
+      EXPECT_LT(relativeError(da_dq, Ja.leftCols(n)), 1e-9) << where << " da/dq";
+      EXPECT_LT(relativeError(da_dqd, Ja.middleCols(n, n)), 1e-9) << where << " da/dqdot";
+      EXPECT_LT(relativeError(J, Ja.rightCols(n)), 1e-9) << where << " da/dqddot";
+    }
+  }
+  const Model model = coordinateModels().front().second;
+  Data data(model);
+  const VectorNd z = VectorNd::Zero(model.qdot_size);
+  MatrixNd a, b, c;
+  EXPECT_ERROR(
+      CalcPointAccelerationDerivatives(model, data, z, z, z, 999, Vector3d::Zero(), a, b, c),
+      Errors::RBDLError, "CalcPointAccelerationDerivatives", "999");
+  EXPECT_ERROR(CalcPointAccelerationDerivatives(model, data, z, VectorNd::Zero(1), z, 1,
+                                                Vector3d::Zero(), a, b, c),
+               Errors::RBDLSizeMismatchError, "CalcPointAccelerationDerivatives");
 }
 
 TEST(Derivatives, RbdlFormEqualsDataForm) {

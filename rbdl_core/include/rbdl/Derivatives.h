@@ -60,6 +60,18 @@ RBDL_DLLAPI void ForwardDynamicsDerivatives(
     Math::VectorNd& QDDot, Math::MatrixNd& dqddot_dq, Math::MatrixNd& dqddot_dqdot,
     Math::MatrixNd& dqddot_dtau, const std::vector<Math::SpatialVector>* f_ext = nullptr);
 
+/// Derivatives of the base-coordinate linear velocity v_p and classical
+/// linear acceleration a_p of a point fixed on a body (CalcPointVelocity and
+/// CalcPointAcceleration at Q, QDot, QDDot; point in body coordinates, m) with
+/// respect to Q and QDot, each 3 x qdot_size: dv_dq (1/s per unit of q), da_dq,
+/// da_dqdot. The other two follow without work: dv_p/dQDot = da_p/dQDDot = the
+/// point Jacobian (CalcPointJacobian). body_id may be a fixed body. Same joints,
+/// sizes and errors as InverseDynamicsDerivatives; outputs resized as needed.
+RBDL_DLLAPI void CalcPointAccelerationDerivatives(
+    const Model& model, Data& data, const Math::VectorNd& Q, const Math::VectorNd& QDot,
+    const Math::VectorNd& QDDot, unsigned int body_id, const Math::Vector3d& point_position,
+    Math::MatrixNd& dv_dq, Math::MatrixNd& da_dq, Math::MatrixNd& da_dqdot);
+
 }  // namespace RigidBodyDynamics
 
 #endif
