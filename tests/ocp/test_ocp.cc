@@ -4,8 +4,6 @@
 #include "error_message.h"
 
 #include <gtest/gtest.h>
-
-#include <iostream>
 #include <ocp/multiple_shooting.h>
 #include <ocp/nlp.h>
 #include <rbdl/rbdl_errors.h>
@@ -209,8 +207,9 @@ TEST(NlpSolvers, FreeDurationsOfTwoPhases) {
 }
 
 // The SLSQP back end runs our convergence test on the iterates, and restarts
-// SLSQP when NLopt stops on its own tests first; either way it converges. The
-// tests are spaced by counted iterates, so a second solve takes the same path. With
+// SLSQP when NLopt stops on its own tests first. The tests are spaced by
+// counted iterates, so the path is the same in every build (here our test
+// stops SLSQP) and a second solve repeats it exactly. With
 // a KKT tolerance of 1e-14 no iterate can pass: SLSQP stops on its
 // objective-change test, restarts five times and reports not converged.
 TEST(NlpSolvers, SlsqpStopsOnOurTestOrRestarts) {
@@ -219,16 +218,13 @@ TEST(NlpSolvers, SlsqpStopsOnOurTestOrRestarts) {
                               {{"first", 4, 1.0, 0.3, 3.0}, {"second", 4, 1.0, 0.3, 3.0}});
   const SolverResult r = solve("slsqp", ocp, SolverOptions());
   EXPECT_TRUE(r.converged) << r.message << " kkt " << r.kkt_residual;
-  EXPECT_TRUE(r.message.rfind("converged (our test at an iterate)", 0) == 0 ||
-              r.message.find("restart") != std::string::npos)
-      << r.message;
+  EXPECT_EQ(r.message, "converged (our test at an iterate)");
   EXPECT_NEAR(r.objective, 12. / (T * T * T) + T, 1e-8);
   // The test runs at counted iterates, not timed ones: a second solve takes the same path.
   const SolverResult again = solve("slsqp", ocp, SolverOptions());
   EXPECT_EQ(again.message, r.message);
   EXPECT_EQ(again.evaluations, r.evaluations);
   EXPECT_EQ(again.iterations, r.iterations);
-  std::cout << "SLSQP: " << r.message << ", " << r.iterations << " objective calls\n";
 
   SolverOptions strict;
   strict.tolerance = 1e-14;
