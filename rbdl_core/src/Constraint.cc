@@ -88,6 +88,15 @@ void Constraint::calcConstraintForcesData(const Model& model, Data& data, const 
 }
 #undef SINEW_FORWARD_OR_THROW
 
+void Constraint::calcDerivativesData(const Model&, Data&, const double, const VectorNd&,
+                                     const VectorNd&, const VectorNd&, const VectorNd&,
+                                     ConstraintDerivatives&, ConstraintCache&) {
+  throw Errors::RBDLMissingImplementationError(
+      describe() +
+      " does not implement calcDerivativesData: its derivatives are unknown (implement it in "
+      "the constraint's class)");
+}
+
 void Constraint::setBaumgarteTimeConstant(double tStab) {
   if (!(tStab > 0.) || !std::isfinite(tStab)) {
     std::ostringstream msg;

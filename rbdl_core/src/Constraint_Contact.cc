@@ -3,6 +3,7 @@
 
 #include <sstream>
 
+#include "rbdl/Derivatives.h"
 #include "rbdl/rbdl_errors.h"
 
 namespace RigidBodyDynamics {
@@ -95,6 +96,33 @@ void ContactConstraint::calcGammaData(const Model& model, Data& data, const doub
                                                     bodyIds[0], bodyFrames[0].r, updateKinematics);
   for (unsigned int i = 0; i < sizeOfConstraint; ++i)
     gammaSysOutput[rowInSystem + i] = -T[i].dot(a0);
+}
+
+// Row i reads G_i qdd - gamma_i = n_i . a_p(q, qdot, qdd), G_i qdot = n_i . v_p and
+// err_i = n_i . (p - p_0); the force sum_i lambda_i n_i is fixed in base coordinates.
+void ContactConstraint::calcDerivativesData(const Model& model, Data& data, const double,
+                                            const VectorNd& Q, const VectorNd& QDot,
+                                            const VectorNd& QDDot, const VectorNd& lambda,
+                                            ConstraintDerivatives& out, ConstraintCache& cache) {
+  CalcPointAcceleration6DDerivatives(model, data, Q, QDot, QDDot, bodyIds[0], bodyFrames[0].r,
+                                     cache.mat6NA, cache.mat6NB, cache.mat6NC, false);
+  cache.mat3NA.setZero();
+  CalcPointJacobian<double>(model, data, Q, bodyIds[0], bodyFrames[0].r, cache.mat3NA, false);
+  Vector3d force = Vector3d::Zero();
+  for (unsigned int i = 0; i < sizeOfConstraint; ++i) {
+    const unsigned int row = rowInSystem + i;
+    if (positionConstraint[i]) out.derr_dq.row(row).noalias() = T[i].transpose() * cache.mat3NA;
+    out.dvel_dq.row(row).noalias() = T[i].transpose() * cache.mat6NA.bottomRows<3>();
+    out.dacc_dq.row(row).noalias() = T[i].transpose() * cache.mat6NB.bottomRows<3>();
+    out.dacc_dqdot.row(row).noalias() = T[i].transpose() * cache.mat6NC.bottomRows<3>();
+    force += lambda[row] * T[i];
+  }
+  SpatialVector wrench;
+  wrench << Vector3d::Zero(), force;
+  MatrixNd dtau_dq;
+  CalcPointJacobian6DTransposeDerivative(model, data, Q, bodyIds[0], bodyFrames[0].r, wrench,
+                                         nullptr, dtau_dq, false);
+  out.dGTlambda_dq += dtau_dq;
 }
 
 void ContactConstraint::calcPositionErrorData(const Model& model, Data& data, const double,

@@ -6,6 +6,7 @@
 
 #include <sstream>
 
+#include "rbdl/Derivatives.h"
 #include "rbdl/rbdl_errors.h"
 
 namespace RigidBodyDynamics {
@@ -21,6 +22,13 @@ void checkUnitAxis(const SpatialVector& axis, const std::string& what) {
         << ") must be a unit spatial vector, its norm is " << axis.norm();
     throw Errors::RBDLInvalidParameterError(msg.str());
   }
+}
+
+/// [w x a_w; w x a_v]: how a 6D axis in base orientation turns with angular velocity w.
+SpatialVector turned(const Vector3d& w, const SpatialVector& a) {
+  SpatialVector out;
+  out << w.cross(Vector3d(a.head<3>())), w.cross(Vector3d(a.tail<3>()));
+  return out;
 }
 
 /// A P-frame axis [w; v] in base orientation: [R w; R v].
@@ -138,6 +146,79 @@ void LoopConstraint::calcGammaData(const Model& model, Data& data, const double,
     axis_dot.tail<3>() = omega_p.cross(Vector3d(axis.tail<3>()));
     gammaSysOutput[rowInSystem + i] = -axis.dot(acc_s - acc_p) - axis_dot.dot(vel_s - vel_p);
   }
+}
+
+// Row i reads G_i qdot = a_i . dV and G_i qdd - gamma_i = a_i . dA + adot_i . dV with
+// dV = V_S - V_P, dA = A_S - A_P the 6D point velocities and accelerations at the frame
+// origins and adot_i = turned(w_P, a_i). The axis a_i turns with P: a change of q_j turns
+// it about w_j, the angular part of column j of P's Jacobian J_P (zero off P's path).
+// G^T lambda = J_S^T W - J_P^T W with the wrench W = sum_i lambda_i a_i turning likewise.
+void LoopConstraint::calcDerivativesData(const Model& model, Data& data, const double,
+                                         const VectorNd& Q, const VectorNd& QDot,
+                                         const VectorNd& QDDot, const VectorNd& lambda,
+                                         ConstraintDerivatives& out, ConstraintCache& cache) {
+  const Eigen::Index n = model.qdot_size;
+  framesInBase(model, data, Q, false, cache.stA, cache.stB);
+  MatrixNd dVp, dAp, dAp_rate, dVs, dAs, dAs_rate;
+  CalcPointAcceleration6DDerivatives(model, data, Q, QDot, QDDot, bodyIds[0], bodyFrames[0].r, dVp,
+                                     dAp, dAp_rate, false);
+  CalcPointAcceleration6DDerivatives(model, data, Q, QDot, QDDot, bodyIds[1], bodyFrames[1].r, dVs,
+                                     dAs, dAs_rate, false);
+  MatrixNd& Jp = cache.mat6NA;
+  MatrixNd& Js = cache.mat6NB;
+  Jp.setZero(), Js.setZero();
+  CalcPointJacobian6D<double>(model, data, Q, bodyIds[0], bodyFrames[0].r, Jp, false);
+  CalcPointJacobian6D<double>(model, data, Q, bodyIds[1], bodyFrames[1].r, Js, false);
+  const SpatialVector dV =
+      CalcPointVelocity6D<double>(model, data, Q, QDot, bodyIds[1], bodyFrames[1].r, false) -
+      CalcPointVelocity6D<double>(model, data, Q, QDot, bodyIds[0], bodyFrames[0].r, false);
+  const SpatialVector dA = CalcPointAcceleration6D<double>(model, data, Q, QDot, QDDot, bodyIds[1],
+                                                           bodyFrames[1].r, false) -
+                           CalcPointAcceleration6D<double>(model, data, Q, QDot, QDDot, bodyIds[0],
+                                                           bodyFrames[0].r, false);
+  const Vector3d omega_p =
+      CalcPointVelocity6D<double>(model, data, Q, QDot, bodyIds[0], bodyFrames[0].r, false)
+          .head<3>();
+  // Position error d = [vee of R's skew part; R_P^T (r_S - r_P)] with R = R_P^T R_S: a
+  // change of q_j turns R by [u]x R, u = R_P^T (w_S - w_P), whose skew part's vee is
+  // (tr(R) I - R) u / 2, and turns R_P^T by -R_P^T [w_P]x.
+  const Matrix3d Rp = cache.stA.E, R = Rp.transpose() * cache.stB.E;
+  const Vector3d r_rel = cache.stB.r - cache.stA.r;
+  const Matrix3d turn = 0.5 * (R.trace() * Matrix3d::Identity() - R);
+  MatrixNd derr(6, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const Vector3d w_p = Jp.col(j).head<3>(), w_s = Js.col(j).head<3>();
+    derr.col(j) << turn * (Rp.transpose() * (w_s - w_p)),
+        Rp.transpose() * (Vector3d(Js.col(j).tail<3>() - Jp.col(j).tail<3>()) - w_p.cross(r_rel));
+  }
+  SpatialVector wrench = SpatialVector::Zero();
+  for (unsigned int i = 0; i < sizeOfConstraint; ++i) {
+    const unsigned int row = rowInSystem + i;
+    const SpatialVector a = axisInBase(cache.stA, T[i]), a_dot = turned(omega_p, a);
+    wrench += lambda[row] * a;
+    if (positionConstraint[i]) out.derr_dq.row(row).noalias() = T[i].transpose() * derr;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const Vector3d w_j = Jp.col(j).head<3>();
+      const SpatialVector da = turned(w_j, a);
+      const SpatialVector da_dot = turned(Vector3d(dVp.col(j).head<3>()), a) + turned(omega_p, da);
+      const SpatialVector ddV = dVs.col(j) - dVp.col(j);
+      out.dvel_dq(row, j) = da.dot(dV) + a.dot(ddV);
+      out.dacc_dq(row, j) = da.dot(dA) + a.dot(SpatialVector(dAs.col(j) - dAp.col(j))) +
+                            da_dot.dot(dV) + a_dot.dot(ddV);
+      out.dacc_dqdot(row, j) = a.dot(SpatialVector(dAs_rate.col(j) - dAp_rate.col(j))) +
+                               da.dot(dV) + a_dot.dot(SpatialVector(Js.col(j) - Jp.col(j)));
+    }
+  }
+  MatrixNd dW_dq(6, n), dtau_dq;
+  for (Eigen::Index j = 0; j < n; ++j)
+    dW_dq.col(j) = turned(Vector3d(Jp.col(j).head<3>()), wrench);
+  CalcPointJacobian6DTransposeDerivative(model, data, Q, bodyIds[1], bodyFrames[1].r, wrench,
+                                         &dW_dq, dtau_dq, false);
+  out.dGTlambda_dq += dtau_dq;
+  dW_dq = -dW_dq;
+  CalcPointJacobian6DTransposeDerivative(model, data, Q, bodyIds[0], bodyFrames[0].r, -wrench,
+                                         &dW_dq, dtau_dq, false);
+  out.dGTlambda_dq += dtau_dq;
 }
 
 void LoopConstraint::calcPositionErrorData(const Model& model, Data& data, const double,

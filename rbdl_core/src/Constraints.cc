@@ -448,6 +448,35 @@ void CalcConstraintsVelocityError(const Model& model, Data& data, const VectorNd
     constraint->calcVelocityErrorData(model, data, 0., Q, QDot, CS.G, errOutput, CS.cache, false);
 }
 
+void CalcConstraintsDerivatives(const Model& model, Data& data, const VectorNd& Q,
+                                const VectorNd& QDot, const VectorNd& QDDot, const VectorNd& lambda,
+                                ConstraintSet& CS, ConstraintDerivatives& out,
+                                bool update_kinematics) {
+  const char* fn = "CalcConstraintsDerivatives";
+  checkBound(fn, model, CS);
+  checkStateArguments(fn, model, Q, &QDot, nullptr);
+  Internal::checkQDot(fn, model, QDDot, "QDDot");
+  const Eigen::Index m = static_cast<Eigen::Index>(CS.size()), n = model.qdot_size;
+  Internal::checkState(fn, "lambda", lambda, m, "CS.size()");
+  for (const auto& constraint : CS.constraints)
+    if (constraint->isBaumgarteStabilizationEnabled()) {
+      std::ostringstream msg;
+      msg << fn << ": constraint group '" << constraint->getName() << "' (first row "
+          << constraint->getConstraintIndex()
+          << ") has Baumgarte stabilisation enabled; its gamma then depends on the position "
+             "and velocity errors, whose derivatives are not implemented";
+      throw Errors::RBDLMissingImplementationError(msg.str());
+    }
+  out.dGTlambda_dq = MatrixNd::Zero(n, n);
+  out.dacc_dq = MatrixNd::Zero(m, n);
+  out.dacc_dqdot = MatrixNd::Zero(m, n);
+  out.dvel_dq = MatrixNd::Zero(m, n);
+  out.derr_dq = MatrixNd::Zero(m, n);
+  if (update_kinematics) UpdateKinematicsCustom<double>(model, data, &Q, &QDot, &QDDot);
+  for (const auto& constraint : CS.constraints)
+    constraint->calcDerivativesData(model, data, 0., Q, QDot, QDDot, lambda, out, CS.cache);
+}
+
 namespace {
 /// gamma of every group, from the velocity-product accelerations in data.a,
 /// plus the Baumgarte terms of the groups that have them enabled.

@@ -283,6 +283,8 @@ void ForwardDynamicsDerivatives(Model& model, const VectorNd& Q, const VectorNd&
                              dqddot_dqdot, dqddot_dtau, f_ext);
 }
 
+namespace {
+
 // Point kinematics in base coordinates: p moves with body k, v_k = [w; v_O] and
 // a_k = [alpha; a_O] are its spatial velocity and acceleration (a_0 = 0), so
 //   v_p = v_O + w x p,   a_p = a_O + alpha x p + w x v_p   (Featherstone eq. 2.38).
@@ -291,20 +293,20 @@ void ForwardDynamicsDerivatives(Model& model, const VectorNd& Q, const VectorNd&
 //   dp/dq_j = S_j at p,  dv_k/dq_j = S_j x v_k - w_j,
 //   da_k/dq_j = S_j x a_k + v_k x w_j + c_j,
 //   dv_k/dqdot_j = S_j,  da_k/dqdot_j = v_b x S_j + S_j x (v_k - v_lambda),
-// and the chain rule through the two point formulas does the rest.
-void CalcPointAccelerationDerivatives(const Model& model, Data& data, const VectorNd& Q,
-                                      const VectorNd& QDot, const VectorNd& QDDot,
-                                      unsigned int body_id, const Vector3d& point_position,
-                                      MatrixNd& dv_dq, MatrixNd& da_dq, MatrixNd& da_dqdot) {
-  const char* fn = "CalcPointAccelerationDerivatives";
+// and the chain rule through the two point formulas does the rest. The angular
+// rows (w, alpha) are those of v_k and a_k themselves.
+void pointAccelerationDerivatives(const char* fn, const Model& model, Data& data, const VectorNd& Q,
+                                  const VectorNd& QDot, const VectorNd& QDDot, unsigned int body_id,
+                                  const Vector3d& point_position, MatrixNd& dv_dq, MatrixNd& da_dq,
+                                  MatrixNd& da_dqdot, bool update_kinematics) {
   checkInputs(fn, model, Q, QDot, QDDot, "QDDot", nullptr);
   Internal::checkBodyId(fn, model, body_id);
   const Eigen::Index n = model.qdot_size;
   for (MatrixNd* m : {&dv_dq, &da_dq, &da_dqdot}) {
-    if (m->rows() != 3 || m->cols() != n) m->resize(3, n);
+    if (m->rows() != 6 || m->cols() != n) m->resize(6, n);
     m->setZero();
   }
-  UpdateKinematicsCustom<double>(model, data, &Q, &QDot, &QDDot);
+  if (update_kinematics) UpdateKinematicsCustom<double>(model, data, &Q, &QDot, &QDDot);
   const unsigned int k = Internal::movableBodyOf(model, body_id);
   const Vector3d p =
       CalcBodyToBaseCoordinates<double>(model, data, Q, body_id, point_position, false);
@@ -333,12 +335,91 @@ void CalcPointAccelerationDerivatives(const Model& model, Data& data, const Vect
       const SpatialVector dv = crossm(S, v_k) - w_j;
       const SpatialVector da = crossm(S, a_k) + crossm(v_k, w_j) + c_j;
       const Vector3d dv_p = at_point(dv) + omega.cross(dp);
-      dv_dq.col(j) = dv_p;
-      da_dq.col(j) = at_point(da) + alpha.cross(dp) + dv.head<3>().cross(v_p) + omega.cross(dv_p);
+      dv_dq.col(j) << dv.head<3>(), dv_p;
+      da_dq.col(j) << da.head<3>(),
+          at_point(da) + alpha.cross(dp) + dv.head<3>().cross(v_p) + omega.cross(dv_p);
       const SpatialVector da_rate = crossm(v_b, S) + crossm(S, SpatialVector(v_k - v_parent));
-      da_dqdot.col(j) = at_point(da_rate) + S.head<3>().cross(v_p) + omega.cross(dp);
+      da_dqdot.col(j) << da_rate.head<3>(),
+          at_point(da_rate) + S.head<3>().cross(v_p) + omega.cross(dp);
     }
   }
+}
+
+}  // namespace
+
+void CalcPointAcceleration6DDerivatives(const Model& model, Data& data, const VectorNd& Q,
+                                        const VectorNd& QDot, const VectorNd& QDDot,
+                                        unsigned int body_id, const Vector3d& point_position,
+                                        MatrixNd& dv_dq, MatrixNd& da_dq, MatrixNd& da_dqdot,
+                                        bool update_kinematics) {
+  pointAccelerationDerivatives("CalcPointAcceleration6DDerivatives", model, data, Q, QDot, QDDot,
+                               body_id, point_position, dv_dq, da_dq, da_dqdot, update_kinematics);
+}
+
+void CalcPointAccelerationDerivatives(const Model& model, Data& data, const VectorNd& Q,
+                                      const VectorNd& QDot, const VectorNd& QDDot,
+                                      unsigned int body_id, const Vector3d& point_position,
+                                      MatrixNd& dv_dq, MatrixNd& da_dq, MatrixNd& da_dqdot,
+                                      bool update_kinematics) {
+  MatrixNd dv6, da6, da6_rate;
+  pointAccelerationDerivatives("CalcPointAccelerationDerivatives", model, data, Q, QDot, QDDot,
+                               body_id, point_position, dv6, da6, da6_rate, update_kinematics);
+  dv_dq = dv6.bottomRows(3), da_dq = da6.bottomRows(3), da_dqdot = da6_rate.bottomRows(3);
+}
+
+// A wrench W = [m; f] at p acts on DoF c as the spatial force F = [m + p x f; f]
+// at the base origin: (J6^T W)_c = S_c . F for every DoF c supporting body k
+// (Featherstone eq. 3.32: tau = S^T f). With dS_c/dq_j = S_j x S_c when DoF j
+// is on the path from the root to c (the header comment) and
+// dF/dq_j = [dm + dp x f + p x df; df], dp = S_j at p,
+//   d(S_c . F)/dq_j = S_c . (dF/dq_j - [j on c's path] S_j x* F)
+// (with (S_j x S_c) . F = -S_c . (S_j x* F)).
+void CalcPointJacobian6DTransposeDerivative(const Model& model, Data& data, const VectorNd& Q,
+                                            unsigned int body_id, const Vector3d& point_position,
+                                            const SpatialVector& W, const MatrixNd* dW_dq,
+                                            MatrixNd& dtau_dq, bool update_kinematics) {
+  const char* fn = "CalcPointJacobian6DTransposeDerivative";
+  Internal::checkQ(fn, model, Q);
+  Internal::checkBodyId(fn, model, body_id);
+  checkSupportedJoints(fn, model);
+  const Eigen::Index n = model.qdot_size;
+  for (int r = 0; r < 6; ++r)
+    if (!std::isfinite(W[r])) Internal::throwNonFinite(fn, "W", r, W[r]);
+  if (dW_dq) Internal::checkMatrixSize(fn, "dW_dq", *dW_dq, 6, n, "6 x model.qdot_size");
+  resizeIfNeeded(dtau_dq, n);
+  dtau_dq.setZero();
+  if (update_kinematics) UpdateKinematicsCustom<double>(model, data, &Q, nullptr, nullptr);
+  const unsigned int k = Internal::movableBodyOf(model, body_id);
+  const Vector3d p =
+      CalcBodyToBaseCoordinates<double>(model, data, Q, body_id, point_position, false);
+  const Vector3d f = W.tail<3>();
+  SpatialVector F;
+  F << W.head<3>() + p.cross(f), f;
+  MatrixNd dF = MatrixNd::Zero(6, n);
+  if (dW_dq)
+    for (Eigen::Index j = 0; j < n; ++j)
+      dF.col(j) << dW_dq->col(j).head<3>() + p.cross(Vector3d(dW_dq->col(j).tail<3>())),
+          dW_dq->col(j).tail<3>();
+  for (unsigned int b = k; b != 0; b = model.lambda[b]) {
+    worldMotionSubspace(model, data, b, data.X_base[b].inverse());
+    for (unsigned int d = 0; d < model.mJoints[b].mDoFCount; ++d) {
+      const unsigned int j = model.mJoints[b].q_index + d;
+      const SpatialVector S = data.derivative_work.S.col(j);
+      const Vector3d dp = S.tail<3>() + S.head<3>().cross(p);
+      dF.col(j).head<3>() += dp.cross(f);
+    }
+  }
+  for (unsigned int b = k; b != 0; b = model.lambda[b])
+    for (unsigned int d = 0; d < model.mJoints[b].mDoFCount; ++d) {
+      const unsigned int c = model.mJoints[b].q_index + d;
+      const SpatialVector S_c = data.derivative_work.S.col(c);
+      dtau_dq.row(c).noalias() = S_c.transpose() * dF;
+      for (unsigned int a = b; a != 0; a = model.lambda[a])
+        for (unsigned int e = 0; e < model.mJoints[a].mDoFCount; ++e) {
+          const unsigned int j = model.mJoints[a].q_index + e;
+          dtau_dq(c, j) -= S_c.dot(crossf(SpatialVector(data.derivative_work.S.col(j)), F));
+        }
+    }
 }
 
 }  // namespace RigidBodyDynamics

@@ -431,6 +431,11 @@ TEST(CustomConstraints, EqualTheBuiltInConstraintTheyReimplement) {
   EXPECT_THROW(ForwardDynamicsConstraintsDirect(model, data, built_in.q, built_in.qd, built_in.tau,
                                                 custom, out),
                Errors::RBDLMissingImplementationError);
+  // Without calcDerivativesData their derivatives are unknown: a clear error naming them.
+  ConstraintDerivatives derivatives;
+  EXPECT_ERROR(CalcConstraintsDerivatives(model, data, built_in.q, built_in.qd, qdd_b, custom.force,
+                                          custom, derivatives),
+               Errors::RBDLMissingImplementationError, "custom contact", "calcDerivativesData");
 }
 
 TEST(Impulses, PostImpactVelocitiesSatisfyTheConstraintsAndLoseEnergy) {

@@ -2,6 +2,7 @@
 // against the automatic-differentiation derivatives of the templated
 // algorithms (to 1e-9) and, for quaternion joints, against central
 // differences along the body-frame rotation; bad input.
+#include <rbdl/Constraints.h>
 #include <rbdl/Derivatives.h>
 #include <rbdl/tpl/DynamicsTpl.h>
 #include <rbdl/tpl/KinematicsTpl.h>
@@ -165,18 +166,31 @@ TEST(Derivatives, PointAccelerationMatchesAutomaticDifferentiation) {
       const VectorAD v_ad = CalcPointVelocity<AD>(model, data_ad, q_ad, qd_ad, body, point_ad);
       const VectorAD a_ad =
           CalcPointAcceleration<AD>(model, data_ad, q_ad, qd_ad, qdd_ad, body, point_ad);
+      const VectorAD v6_ad =
+          CalcPointVelocity6D<AD>(model, data_ad, q_ad, qd_ad, body, point_ad, false);
+      const VectorAD a6_ad =
+          CalcPointAcceleration6D<AD>(model, data_ad, q_ad, qd_ad, qdd_ad, body, point_ad, false);
       const MatrixNd Jv = jacobian(v_ad, vars), Ja = jacobian(a_ad, vars);
+      const MatrixNd Jv6 = jacobian(v6_ad, vars), Ja6 = jacobian(a6_ad, vars);
 
       Data data(model);
-      MatrixNd dv_dq, da_dq, da_dqd, J = MatrixNd::Zero(3, n);
+      MatrixNd dv_dq, da_dq, da_dqd, J = MatrixNd::Zero(3, n), J6 = MatrixNd::Zero(6, n);
       CalcPointAccelerationDerivatives(model, data, q, qd, qdd, body, point, dv_dq, da_dq, da_dqd);
       CalcPointJacobian<double>(model, data, q, body, point, J, true);
+      CalcPointJacobian6D<double>(model, data, q, body, point, J6, false);
       const std::string where = named.first + " body " + std::to_string(body);
       EXPECT_LT(relativeError(dv_dq, Jv.leftCols(n)), 1e-9) << where << " dv/dq";
       EXPECT_LT(relativeError(J, Jv.middleCols(n, n)), 1e-9) << where << " dv/dqdot";
       EXPECT_LT(relativeError(da_dq, Ja.leftCols(n)), 1e-9) << where << " da/dq";
       EXPECT_LT(relativeError(da_dqd, Ja.middleCols(n, n)), 1e-9) << where << " da/dqdot";
       EXPECT_LT(relativeError(J, Ja.rightCols(n)), 1e-9) << where << " da/dqddot";
+      CalcPointAcceleration6DDerivatives(model, data, q, qd, qdd, body, point, dv_dq, da_dq,
+                                         da_dqd);
+      EXPECT_LT(relativeError(dv_dq, Jv6.leftCols(n)), 1e-9) << where << " dv6/dq";
+      EXPECT_LT(relativeError(J6, Jv6.middleCols(n, n)), 1e-9) << where << " dv6/dqdot";
+      EXPECT_LT(relativeError(da_dq, Ja6.leftCols(n)), 1e-9) << where << " da6/dq";
+      EXPECT_LT(relativeError(da_dqd, Ja6.middleCols(n, n)), 1e-9) << where << " da6/dqdot";
+      EXPECT_LT(relativeError(J6, Ja6.rightCols(n)), 1e-9) << where << " da6/dqddot";
     }
   }
   const Model model = coordinateModels().front().second;
@@ -189,6 +203,155 @@ TEST(Derivatives, PointAccelerationMatchesAutomaticDifferentiation) {
   EXPECT_ERROR(CalcPointAccelerationDerivatives(model, data, z, VectorNd::Zero(1), z, 1,
                                                 Vector3d::Zero(), a, b, c),
                Errors::RBDLSizeMismatchError, "CalcPointAccelerationDerivatives");
+}
+
+// d(J6^T W)/dq against AD of CalcPointJacobian6D<AD>^T W, for W fixed in base
+// coordinates and for W turning with another body (W = R_other W0).
+TEST(Derivatives, PointJacobianTransposeMatchesAutomaticDifferentiation) {
+  for (const auto& named : coordinateModels()) {
+    const Model& model = named.second;
+    const int n = static_cast<int>(model.qdot_size);
+    std::mt19937 rng(17);
+    const VectorNd q = randomQ(model, rng);
+    const unsigned int bodies = static_cast<unsigned int>(model.mBodies.size());
+    for (unsigned int body = 1; body < bodies; ++body) {
+      const Vector3d point(randomVector(3, rng, 0.5));
+      const SpatialVector W0(randomVector(6, rng, 2.));
+      const unsigned int other = 1 + (body * 7) % (bodies - 1);
+      for (bool turning : {false, true}) {
+        DataTpl<AD> data_ad(model);
+        const VectorAD q_ad = seed(q, n, 0);
+        MatrixNTpl<AD> J_ad = MatrixNTpl<AD>::Zero(6, n);
+        for (Eigen::Index r = 0; r < J_ad.size(); ++r)
+          J_ad(r) = AD(0., Eigen::VectorXd::Zero(n));
+        CalcPointJacobian6D<AD>(model, data_ad, q_ad, body, constant(point, n), J_ad, true);
+        VectorAD W_ad = constant(W0, n);
+        if (turning) {
+          const Matrix3Tpl<AD> E = CalcBodyWorldOrientation<AD>(model, data_ad, q_ad, other, false);
+          W_ad.head(3) = E.transpose() * VectorAD(W_ad.head(3));
+          W_ad.tail(3) = E.transpose() * VectorAD(W_ad.tail(3));
+        }
+        const VectorAD tau_ad = J_ad.transpose() * W_ad;
+        const MatrixNd dW = jacobian(W_ad, n);
+        SpatialVector W;
+        for (int r = 0; r < 6; ++r)
+          W[r] = W_ad[r].value();
+
+        Data data(model);
+        MatrixNd dtau_dq;
+        CalcPointJacobian6DTransposeDerivative(model, data, q, body, point, W,
+                                               turning ? &dW : nullptr, dtau_dq);
+        EXPECT_LT(relativeError(dtau_dq, jacobian(tau_ad, n)), 1e-9)
+            << named.first << " body " << body << (turning ? " turning" : " fixed") << " wrench";
+      }
+    }
+  }
+  const Model model = coordinateModels().front().second;
+  Data data(model);
+  const VectorNd z = VectorNd::Zero(model.qdot_size);
+  MatrixNd out, bad = MatrixNd::Zero(3, model.qdot_size);
+  SpatialVector W = SpatialVector::Zero();
+  EXPECT_ERROR(
+      CalcPointJacobian6DTransposeDerivative(model, data, z, 1, Vector3d::Zero(), W, &bad, out),
+      Errors::RBDLSizeMismatchError, "dW_dq");
+  W[4] = std::nan("");
+  EXPECT_ERROR(
+      CalcPointJacobian6DTransposeDerivative(model, data, z, 1, Vector3d::Zero(), W, nullptr, out),
+      Errors::RBDLInvalidParameterError, "W");
+}
+
+namespace {
+
+/// [G^T lambda; G qdd - gamma; G qd; position error] of a set, for the central differences.
+VectorNd constraintTerms(const Model& model, ConstraintSet& cs, const VectorNd& q,
+                         const VectorNd& qd, const VectorNd& qdd, const VectorNd& lambda) {
+  Data data(model);
+  const Eigen::Index n = model.qdot_size, m = static_cast<Eigen::Index>(cs.size());
+  MatrixNd G = MatrixNd::Zero(m, n);
+  CalcConstraintsJacobian(model, data, q, cs, G, true);
+  const VectorNd zero = VectorNd::Zero(n);
+  UpdateKinematicsCustom<double>(model, data, &q, &qd, &zero);
+  VectorNd gamma = VectorNd::Zero(m);
+  for (const auto& constraint : cs.constraints)
+    constraint->calcGammaData(model, data, 0., q, qd, G, gamma, cs.cache, false);
+  VectorNd err = VectorNd::Zero(m);
+  CalcConstraintsPositionError(model, data, q, cs, err, true);
+  VectorNd out(n + 3 * m);
+  out << G.transpose() * lambda, G * qdd - gamma, G * qd, err;
+  return out;
+}
+
+}  // namespace
+
+// Contacts (two normals on one point) and loops (six axes between two bodies, two
+// between a body and the base) on the random trees: CalcConstraintsDerivatives
+// against central differences of G, gamma, G qd and the position errors as the set
+// computes them.
+TEST(Derivatives, ConstraintTermsMatchCentralDifferences) {
+  for (const auto& named : coordinateModels()) {
+    Model model = named.second;
+    const int n = static_cast<int>(model.qdot_size);
+    const unsigned int last = static_cast<unsigned int>(model.mBodies.size()) - 1;
+    std::mt19937 rng(19);
+    ConstraintSet cs;
+    const Vector3d point(randomVector(3, rng, 0.4));
+    cs.AddContactConstraint(last, point, Vector3d(1., 0., 0.), "contact x");
+    cs.AddContactConstraint(last, point, Vector3d(0., 0.6, 0.8), "contact yz");
+    const SpatialTransform Xp = randomTransform(rng), Xs = randomTransform(rng);
+    for (int axis = 0; axis < 6; ++axis)
+      cs.AddLoopConstraint(2, last, Xp, Xs, SpatialVector(SpatialVector::Unit(axis)), false, 0.1,
+                           "loop");
+    for (int axis : {1, 3})
+      cs.AddLoopConstraint(0, last - 1, randomTransform(rng), Xs,
+                           SpatialVector(SpatialVector::Unit(axis)), false, 0.1, "to base");
+    cs.Bind(model);
+    const int m = static_cast<int>(cs.size());
+    const VectorNd q = randomQ(model, rng), qd = randomVector(n, rng, 2.),
+                   qdd = randomVector(n, rng, 3.), lambda = randomVector(m, rng, 5.);
+
+    MatrixNd numeric_q(n + 3 * m, n), numeric_qd(n + 3 * m, n);
+    const double h = 1e-6;
+    for (int j = 0; j < n; ++j) {
+      VectorNd plus = q, minus = q;
+      plus[j] += h, minus[j] -= h;
+      numeric_q.col(j) = (constraintTerms(model, cs, plus, qd, qdd, lambda) -
+                          constraintTerms(model, cs, minus, qd, qdd, lambda)) /
+                         (2. * h);
+      plus = qd, minus = qd;
+      plus[j] += h, minus[j] -= h;
+      numeric_qd.col(j) = (constraintTerms(model, cs, q, plus, qdd, lambda) -
+                           constraintTerms(model, cs, q, minus, qdd, lambda)) /
+                          (2. * h);
+    }
+    Data data(model);
+    ConstraintDerivatives d;
+    CalcConstraintsDerivatives(model, data, q, qd, qdd, lambda, cs, d);
+    EXPECT_LT(relativeError(d.dGTlambda_dq, numeric_q.topRows(n)), 1e-7) << named.first;
+    EXPECT_LT(relativeError(d.dacc_dq, numeric_q.middleRows(n, m)), 1e-7) << named.first;
+    EXPECT_LT(relativeError(d.dacc_dqdot, numeric_qd.middleRows(n, m)), 1e-7) << named.first;
+    EXPECT_LT(relativeError(d.dvel_dq, numeric_q.middleRows(n + m, m)), 1e-7) << named.first;
+    EXPECT_LT(relativeError(d.derr_dq, numeric_q.bottomRows(m)), 1e-7) << named.first;
+  }
+}
+
+TEST(Derivatives, ConstraintTermsBadInputNamesTheProblem) {
+  Model model = coordinateModels().front().second;
+  const VectorNd z = VectorNd::Zero(model.qdot_size);
+  Data data(model);
+  ConstraintDerivatives d;
+  ConstraintSet stabilised;
+  stabilised.AddContactConstraint(1, Vector3d::Zero(), Vector3d(0., 0., 1.), "heel");
+  stabilised.AddLoopConstraint(1, 2, SpatialTransform(), SpatialTransform(),
+                               SpatialVector(SpatialVector::Unit(3)), true, 0.1, "weld");
+  stabilised.Bind(model);
+  EXPECT_ERROR(CalcConstraintsDerivatives(model, data, z, z, z, VectorNd::Zero(2), stabilised, d),
+               Errors::RBDLMissingImplementationError, "weld", "Baumgarte");
+  EXPECT_ERROR(CalcConstraintsDerivatives(model, data, z, z, z, VectorNd::Zero(3), stabilised, d),
+               Errors::RBDLSizeMismatchError, "lambda");
+  ConstraintSet unbound;
+  unbound.AddContactConstraint(1, Vector3d::Zero(), Vector3d(0., 0., 1.), "heel");
+  EXPECT_ERROR(CalcConstraintsDerivatives(model, data, z, z, z, VectorNd::Zero(1), unbound, d),
+               Errors::RBDLInvalidParameterError, "Bind");
 }
 
 TEST(Derivatives, RbdlFormEqualsDataForm) {

@@ -152,6 +152,17 @@ TEST_P(CompactLiftCases, DynamicsJacobianMatchesCentralDifferences) {
         compact, phase, reducedTestState(compact, 5 + phase), u, 3, 1);
 }
 
+TEST_P(CompactLiftCases, NodeConstraintJacobianMatchesCentralDifferences) {
+  CompactLiftSystem compact(GetParam(), {2, 2, 2});
+  LiftOcpSettings settings;
+  settings.intervals = {2, 2, 2};
+  ocp::MultipleShootingProblem problem(compact, liftPhases(settings));
+  const VectorNd u = VectorNd::Constant(compact.controlSize(), 0.3);
+  for (int k = 0; k < problem.nodeCount(); ++k)
+    sinew_test::expectNodeJacobianMatchesCentralDifferences(
+        compact, problem.nodeInfo(k, {1.5, 0.72, 1.344}), reducedTestState(compact, 5 + k), u);
+}
+
 INSTANTIATE_TEST_SUITE_P(CompactLiftOcp, CompactLiftCases,
                          ::testing::Values(Case::HumanOnly, Case::WithExo),
                          [](const ::testing::TestParamInfo<Case>& info) {

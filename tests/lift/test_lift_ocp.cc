@@ -77,12 +77,37 @@ TEST(LiftOcp, DynamicsJacobianMatchesCentralDifferences) {
   expectJacobianOfEveryPhaseMatches(exo, u, 5);
 }
 
-// Every column of the human-only Jacobian, in every phase: the subtree updates, the walk
-// order that restores the previous column and the zero columns of bodies that move no
-// constrained body (the head; the arms before the grip).
+// Every column of the human-only Jacobian, in every phase, including those of coordinates
+// that move no constrained body (the head; the arms before the grip).
 TEST(LiftOcp, EveryHumanDynamicsJacobianColumnMatchesCentralDifferences) {
   LiftShootingSystem human(Case::HumanOnly, {2, 2, 2});
   expectJacobianOfEveryPhaseMatches(human, VectorNd::Constant(18, 0.3), 1);
+}
+
+// The exact node rows of every node of a 2/2/2 grid, at the naive guess with
+// velocities added, for both cases and the formulation variants.
+TEST(LiftOcp, NodeConstraintJacobianMatchesCentralDifferences) {
+  LiftFormulation authors;
+  authors.lumbar_coupling_in_dynamics = false;
+  authors.authors_boundary_conditions = true;
+  for (Case which : {Case::HumanOnly, Case::WithExo})
+    for (const LiftFormulation& formulation : {LiftFormulation(), authors}) {
+      LiftShootingSystem system(which, {2, 2, 2}, formulation);
+      LiftOcpSettings settings;
+      settings.intervals = {2, 2, 2};
+      ocp::MultipleShootingProblem problem(system, liftPhases(settings));
+      const ocp::ShootingTrajectory guess = liftInitialGuess(problem, system.model(), false);
+      const int n = static_cast<int>(system.model().dofCount());
+      for (int k = 0; k < problem.nodeCount(); ++k) {
+        VectorNd x = guess.states[static_cast<size_t>(k)],
+                 u = guess.controls[static_cast<size_t>(k)];
+        for (int i = 0; i < n; ++i)
+          x[n + i] = 0.2 * std::sin(1. + i + k);
+        u = (u.array() + 0.2).matrix();
+        sinew_test::expectNodeJacobianMatchesCentralDifferences(
+            system, problem.nodeInfo(k, guess.durations), x, u);
+      }
+    }
 }
 
 // The coupling row is an equal and opposite pair of lumbar torques: the coupled

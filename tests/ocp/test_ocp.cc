@@ -90,7 +90,9 @@ class Pendulum : public ShootingSystem {
   int nodeConstraintCount(const NodeInfo& n) const override { return n.node % 2 ? 1 : 0; }
   void nodeConstraints(const NodeInfo& n, const VectorNd& x, const VectorNd& u,
                        VectorNd& c) override {
-    c = VectorNd::Constant(nodeConstraintCount(n), x[0] * u[1] + n.time * x[1]);
+    c = VectorNd::Constant(
+        nodeConstraintCount(n),
+        x[0] * u[1] + n.time * x[1] + 0.4 * n.phase_start * x[0] + 0.2 * n.phase_duration * u[0]);
   }
   void nodeConstraintBounds(const NodeInfo& n, VectorNd& lower, VectorNd& upper) const override {
     lower = VectorNd::Constant(nodeConstraintCount(n), -1.);
@@ -99,7 +101,8 @@ class Pendulum : public ShootingSystem {
   VectorNd stateScale() const override { return (VectorNd(2) << 0.5, 2.).finished(); }
 };
 
-/// The pendulum with its exact Jacobian, declared second order (x = [q; qdot]).
+/// The pendulum with its exact Jacobians (dynamics and node constraints, whose time
+/// derivatives the problem chains to the durations), declared second order (x = [q; qdot]).
 class SecondOrderPendulum : public Pendulum {
  public:
   std::unique_ptr<ShootingSystem> clone() const override {
@@ -112,6 +115,16 @@ class SecondOrderPendulum : public Pendulum {
     A.resize(2, 2), B.resize(2, 2);
     A << 0., 1., -(phase + 1.) * std::cos(x[0]), -0.3;
     B << 0., 0., u[1], u[0];
+  }
+  void nodeConstraintJacobian(const NodeInfo& n, const VectorNd& x, const VectorNd& u, VectorNd& c,
+                              MatrixNd& dc_dx, MatrixNd& dc_du, MatrixNd& dc_dtime) override {
+    nodeConstraints(n, x, u, c);
+    const Eigen::Index m = c.size();
+    dc_dx.resize(m, 2), dc_du.resize(m, 2), dc_dtime.resize(m, 3);
+    if (m == 0) return;
+    dc_dx << u[1] + 0.4 * n.phase_start, n.time;
+    dc_du << 0.2 * n.phase_duration, x[0];
+    dc_dtime << x[1], 0.4 * x[0], 0.2 * u[0];
   }
 };
 

@@ -1,6 +1,7 @@
 // The lift OCP in reduced coordinates (see compact_ocp.h).
 #include "lift/compact_ocp.h"
 
+#include <rbdl/Constraints.h>
 #include <rbdl/rbdl_errors.h>
 
 #include <algorithm>
@@ -157,7 +158,8 @@ void CompactLiftSystem::closeExoWelds(int phase, VectorNd& q) {
 }
 
 void CompactLiftSystem::fullRates(int phase, const VectorNd& q, const VectorNd& qdot_independent,
-                                  VectorNd& qdot, MatrixNd* N) {
+                                  VectorNd& qdot, MatrixNd* N,
+                                  Eigen::PartialPivLU<MatrixNd>* Gd_lu) {
   Model& model = full_.model().mutableModel();
   ConstraintSet& cs = const_cast<ConstraintSet&>(full_.phaseConstraints(phase).set);
   CalcConstraintsJacobian(model, q, cs, G_, false);
@@ -171,7 +173,9 @@ void CompactLiftSystem::fullRates(int phase, const VectorNd& q, const VectorNd& 
     for (Eigen::Index k = 0; k < ni; ++k)
       Gi(r, k) = G_(rows[static_cast<size_t>(r)], independent_[static_cast<size_t>(k)]);
   }
-  const MatrixNd Nd = -Eigen::PartialPivLU<MatrixNd>(Gd).solve(Gi);
+  const Eigen::PartialPivLU<MatrixNd> lu(Gd);
+  const MatrixNd Nd = -lu.solve(Gi);
+  if (Gd_lu) *Gd_lu = lu;
   qdot = VectorNd::Zero(q.size());
   const VectorNd qdot_dependent = Nd * qdot_independent;
   for (Eigen::Index k = 0; k < ni; ++k)
@@ -227,29 +231,44 @@ void CompactLiftSystem::dynamics(int phase, const VectorNd& x, const VectorNd& u
   xdot = reducedState(full_xdot);
 }
 
-void CompactLiftSystem::dynamicsJacobian(int phase, const VectorNd& x, const VectorNd& u,
-                                         VectorNd& xdot, MatrixNd& A, MatrixNd& B) {
-  checkState(x, "dynamicsJacobian");
+MatrixNd CompactLiftSystem::fullStateJacobian(int phase, const VectorNd& x, VectorNd& full_x) {
+  checkState(x, "fullStateJacobian");
   const Eigen::Index ni = static_cast<Eigen::Index>(independent_.size());
   const Eigen::Index n = static_cast<Eigen::Index>(full_.model().dofCount());
   const VectorNd q = fullPositions(phase, x.head(ni));
   VectorNd qdot;
   MatrixNd N;
-  fullRates(phase, q, x.tail(ni), qdot, &N);
-  // d x_full / d x_r = [N 0; d(N qdot_i)/d q_i N].
+  Eigen::PartialPivLU<MatrixNd> Gd_lu;
+  fullRates(phase, q, x.tail(ni), qdot, &N, &Gd_lu);
+  full_x.resize(2 * n);
+  full_x << q, qdot;
+  // d x_full / d x_r = [N 0; d(N qdot_i)/d q_i N]. Along q(q_i) with qdot_i fixed the
+  // eliminated rows keep G_E(q) qdot = 0, so d(G_E qdot)/dq N + G_E d qdot/d q_i = 0, and
+  // d qdot/d q_i has no independent rows: G_d (d qdot_d/d q_i) = -d(G_E qdot)/dq N.
   MatrixNd T = MatrixNd::Zero(2 * n, 2 * ni);
   T.topLeftCorner(n, ni) = N;
   T.bottomRightCorner(n, ni) = N;
-  VectorNd qi = x.head(ni), qdot_h;
-  for (Eigen::Index j = 0; j < ni; ++j) {
-    const double original = qi[j], h = 1e-7 * std::max(1., std::fabs(original));
-    qi[j] = original + h;
-    fullRates(phase, fullPositions(phase, qi), x.tail(ni), qdot_h, nullptr);
-    qi[j] = original;
-    T.block(n, j, n, 1) = (qdot_h - qdot) / h;
-  }
-  VectorNd full_x(2 * n), full_xdot;
-  full_x << q, qdot;
+  Model& model = full_.model().mutableModel();
+  ConstraintSet& cs = const_cast<ConstraintSet&>(full_.phaseConstraints(phase).set);
+  ConstraintDerivatives d;
+  CalcConstraintsDerivatives(model, model.internalData(), q, qdot, VectorNd::Zero(n),
+                             VectorNd::Zero(static_cast<Eigen::Index>(cs.size())), cs, d);
+  const std::vector<int>& rows = eliminated_rows_[static_cast<size_t>(phase)];
+  MatrixNd dvel_dqi(static_cast<Eigen::Index>(rows.size()), ni);
+  for (size_t r = 0; r < rows.size(); ++r)
+    dvel_dqi.row(static_cast<Eigen::Index>(r)) = d.dvel_dq.row(rows[r]) * N;
+  const MatrixNd dqdot_dependent = -Gd_lu.solve(dvel_dqi);
+  for (size_t k = 0; k < dependent_.size(); ++k)
+    T.block(n + dependent_[k], 0, 1, ni) = dqdot_dependent.row(static_cast<Eigen::Index>(k));
+  return T;
+}
+
+void CompactLiftSystem::dynamicsJacobian(int phase, const VectorNd& x, const VectorNd& u,
+                                         VectorNd& xdot, MatrixNd& A, MatrixNd& B) {
+  const Eigen::Index ni = static_cast<Eigen::Index>(independent_.size());
+  const Eigen::Index n = static_cast<Eigen::Index>(full_.model().dofCount());
+  VectorNd full_x, full_xdot;
+  const MatrixNd T = fullStateJacobian(phase, x, full_x);
   MatrixNd full_A, full_B;
   full_.dynamicsJacobian(phase, full_x, u, full_xdot, full_A, full_B);
   xdot = reducedState(full_xdot);
@@ -279,6 +298,16 @@ int CompactLiftSystem::nodeConstraintCount(const ocp::NodeInfo& node) const {
 void CompactLiftSystem::nodeConstraints(const ocp::NodeInfo& node, const VectorNd& x,
                                         const VectorNd& u, VectorNd& c) {
   full_.nodeConstraints(node, fullState(node.phase, x), u, c);
+}
+
+void CompactLiftSystem::nodeConstraintJacobian(const ocp::NodeInfo& node, const VectorNd& x,
+                                               const VectorNd& u, VectorNd& c, MatrixNd& dc_dx,
+                                               MatrixNd& dc_du, MatrixNd& dc_dtime) {
+  VectorNd full_x;
+  const MatrixNd T = fullStateJacobian(node.phase, x, full_x);
+  MatrixNd dc_dfull_x;
+  full_.nodeConstraintJacobian(node, full_x, u, c, dc_dfull_x, dc_du, dc_dtime);
+  dc_dx = dc_dfull_x * T;
 }
 
 void CompactLiftSystem::nodeConstraintBounds(const ocp::NodeInfo& node, VectorNd& lower,

@@ -176,6 +176,10 @@ class JointVelocityCoupling : public Constraint {
                          const MatrixNd&, VectorNd& derr, ConstraintCache&, bool) override {
     derr[rowInSystem] = qdot[a_] - qdot[b_];
   }
+  // G and gamma are constant: nothing to add to the derivatives.
+  void calcDerivativesData(const Model&, Data&, const double, const VectorNd&, const VectorNd&,
+                           const VectorNd&, const VectorNd&, ConstraintDerivatives&,
+                           ConstraintCache&) override {}
   // A generalised force on two joints, not a force on a body point: no body forces.
   void calcConstraintForces(Model&, const double, const VectorNd&, const VectorNd&, const MatrixNd&,
                             const VectorNd&, std::vector<unsigned int>& bodies,

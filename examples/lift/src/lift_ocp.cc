@@ -9,8 +9,9 @@
 
 #include <Eigen/LU>
 #include <cmath>
-#include <cstdint>
+#include <functional>
 #include <sstream>
+#include <utility>
 
 namespace sinew {
 namespace lift {
@@ -158,8 +159,10 @@ void LiftShootingSystem::dynamics(int phase, const VectorNd& x, const VectorNd& 
   xdot << s.qdot, s.qddot;
 }
 
-void LiftShootingSystem::dynamicsJacobian(int phase, const VectorNd& x, const VectorNd& u,
-                                          VectorNd& xdot, MatrixNd& A, MatrixNd& B) {
+void LiftShootingSystem::constrainedDynamicsDerivatives(int phase, const VectorNd& x,
+                                                        const VectorNd& u, VectorNd& qddot,
+                                                        VectorNd& lambda, MatrixNd& derivatives,
+                                                        ConstraintDerivatives* constraint) {
   const int n = static_cast<int>(lift_.dofCount()), nx = 2 * n, nu = controlSize();
   Model& model = lift_.mutableModel();
   ConstraintSet& cs = phases_[static_cast<size_t>(phase)].set;
@@ -169,109 +172,47 @@ void LiftShootingSystem::dynamicsJacobian(int phase, const VectorNd& x, const Ve
   const JointTorqueDerivatives act = controlTorques(lift_, muscles_, q, qdot, u, &dtau_du);
   // ForwardDynamicsConstraintsDirect keeps the LU of its KKT matrix [H G^T; G 0] in
   // cs.A_lu (the sets use LinearSolverPartialPivLU): it serves the columns below.
-  VectorNd qddot(n);
+  qddot.resize(n);
   ForwardDynamicsConstraintsDirect(model, q, qdot, act.tau, cs, qddot);
-  const VectorNd lambda = cs.force;
-  const Eigen::PartialPivLU<MatrixNd>& kkt = cs.A_lu;
-  xdot.resize(nx);
-  xdot << qdot, qddot;
+  lambda = cs.force;
 
   // With qddot and lambda frozen, the KKT conditions read R(q, qdot) = tau(q, qdot, u) with
   // R = [H qddot + C - G^T lambda; G qddot - gamma]; differentiating,
-  // KKT [d qddot; -d lambda] = d tau - dR, d tau exactly. H qddot + C is RNEA: its
-  // derivatives are analytic (rbdl/Derivatives.h). The constraint terms G^T lambda (q
-  // only) and G qddot - gamma (gamma without Baumgarte terms in these phases, from the
-  // velocity-product accelerations) by forward differences.
+  // KKT [d qddot; -d lambda] = d tau - dR, every term analytic: H qddot + C is RNEA
+  // (InverseDynamicsDerivatives), the constraint terms come from CalcConstraintsDerivatives
+  // (gamma has no Baumgarte terms in these phases), tau from the muscle models.
   MatrixNd rhs = MatrixNd::Zero(n + m, nx + nu);
   {
     MatrixNd dID_dq, dID_dqdot;
     InverseDynamicsDerivatives(model, q, qdot, qddot, dID_dq, dID_dqdot);
-    rhs.topLeftCorner(n, n) = -dID_dq;
+    ConstraintDerivatives d;
+    CalcConstraintsDerivatives(model, model.internalData(), q, qdot, qddot, lambda, cs, d);
+    rhs.topLeftCorner(n, n) = d.dGTlambda_dq - dID_dq;
     rhs.block(0, n, n, n) = -dID_dqdot;
+    rhs.block(n, 0, m, n) = -d.dacc_dq;
+    rhs.block(n, n, m, n) = -d.dacc_dqdot;
+    if (constraint) *constraint = std::move(d);
   }
-  const VectorNd zero = VectorNd::Zero(n);
-  const MatrixNd& G0 = cs.G;  // at q: the differences write their G elsewhere
-  const auto residual = [&](const MatrixNd& GG, const VectorNd& gg, VectorNd& r) {
-    r.resize(n + m);
-    r.head(n).noalias() = -GG.transpose() * lambda;
-    r.tail(m).noalias() = GG * qddot - gg;
-  };
-  VectorNd gamma(m), r0, r;
-  UpdateKinematicsCustom(model, &q, &qdot, &zero);
-  for (const auto& constraint : cs.constraints)
-    constraint->calcGamma(model, 0., q, qdot, G0, gamma, cs.cache, false);
-  const VectorNd gamma0 = gamma;
-  residual(G0, gamma0, r0);
-
-  // Constraint k reads only the kinematics of its bodies: bit k of moved[b] is set when the
-  // subtree of body b holds one of them. The other constraints keep their rows of G0 and
-  // gamma0, and a coordinate whose subtree holds no constrained body (the head; the arms
-  // before the grip) has a zero column. The custom constraints of these sets are the lumbar
-  // coupling rows, constant in q and qdot, with no bodies.
-  const unsigned int bodies = static_cast<unsigned int>(model.mBodies.size());
-  const size_t constraint_count = cs.constraints.size();
-  std::vector<uint64_t> moved(bodies, 0);
-  for (size_t k = 0; k < constraint_count; ++k) {
-    const uint64_t bit = k < 64 ? uint64_t(1) << k : ~uint64_t(0);  // > 64: all of them
-    for (const unsigned int id : cs.constraints[k]->getBodyIds()) {
-      // A fixed body moves with its movable parent.
-      unsigned int body = model.IsFixedBodyId(id) ? model.GetParentBodyId(id) : id;
-      for (; body != 0 && (moved[body] & bit) != bit; body = model.lambda[body])
-        moved[body] |= bit;
-    }
-  }
-  // The constraint part of R, [-G^T lambda; G qddot - gamma], at (qq, vv) with the
-  // kinematics updated from body first_body on and the constraints of `which` recomputed.
-  MatrixNd G = G0;
-  const auto perturbedResidual = [&](const VectorNd& qq, const VectorNd& vv, bool q_changed,
-                                     unsigned int first_body, uint64_t which, VectorNd& r) {
-    UpdateKinematicsFromBody(model, first_body, &qq, &vv, &zero);
-    const auto recomputed = [which](size_t k) { return k >= 64 || ((which >> k) & 1) != 0; };
-    if (q_changed) {
-      G = G0;
-      for (size_t k = 0; k < constraint_count; ++k)
-        if (recomputed(k))
-          cs.constraints[k]->calcConstraintJacobian(model, 0., qq, zero, G, cs.cache, false);
-    }
-    const MatrixNd& GG = q_changed ? G : G0;
-    gamma = gamma0;
-    for (size_t k = 0; k < constraint_count; ++k)
-      if (recomputed(k))
-        cs.constraints[k]->calcGamma(model, 0., qq, vv, GG, gamma, cs.cache, false);
-    residual(GG, gamma, r);
-  };
-  // A coordinate of body b's joint changes only bodies b, b+1, ... (descendants have larger
-  // ids). Walking the bodies downwards, each update from min(b, perturbed) also restores
-  // the bodies the previous column perturbed.
-  unsigned int perturbed = bodies;  // bodies from here on hold the previous column's state
-  VectorNd qq = q, vv = qdot;
-  for (const bool position : {true, false})
-    for (unsigned int b = bodies - 1; b > 0; --b) {
-      if (moved[b] == 0) continue;
-      const Joint& joint = model.mJoints[b];
-      for (unsigned int k = 0; k < joint.mDoFCount; ++k) {
-        const int coordinate = static_cast<int>(joint.q_index + k);
-        double& entry = position ? qq[coordinate] : vv[coordinate];
-        const double original = entry, h = 1e-7 * std::max(1., std::fabs(original));
-        entry = original + h;
-        perturbedResidual(qq, vv, position, std::min(perturbed, b), moved[b], r);
-        perturbed = b;
-        entry = original;
-        if (position)
-          rhs.col(coordinate) += (r0 - r) / h;
-        else  // G^T lambda has no qdot
-          rhs.col(n + coordinate).tail(m) += (r0.tail(m) - r.tail(m)) / h;
-      }
-    }
   for (int i = 0; i < n; ++i)
     rhs(i, i) += act.dtau_dq[i], rhs(i, n + i) += act.dtau_dqdot[i];
   rhs.block(0, nx, n, nu) = dtau_du;
-  const MatrixNd solution = kkt.solve(rhs);
+  derivatives = cs.A_lu.solve(rhs);
+  derivatives.bottomRows(m) *= -1.;
+}
+
+void LiftShootingSystem::dynamicsJacobian(int phase, const VectorNd& x, const VectorNd& u,
+                                          VectorNd& xdot, MatrixNd& A, MatrixNd& B) {
+  const int n = static_cast<int>(lift_.dofCount()), nx = 2 * n, nu = controlSize();
+  VectorNd qddot, lambda;
+  MatrixNd derivatives;
+  constrainedDynamicsDerivatives(phase, x, u, qddot, lambda, derivatives);
+  xdot.resize(nx);
+  xdot << x.tail(n), qddot;
   A = MatrixNd::Zero(nx, nx);
   A.topRightCorner(n, n).setIdentity();
-  A.bottomRows(n) = solution.topLeftCorner(n, nx);
+  A.bottomRows(n) = derivatives.topLeftCorner(n, nx);
   B = MatrixNd::Zero(nx, nu);
-  B.bottomRows(n) = solution.topRightCorner(n, nu);
+  B.bottomRows(n) = derivatives.topRightCorner(n, nu);
 }
 
 double LiftShootingSystem::runningCost(int, const VectorNd&, const VectorNd& u) {
@@ -286,18 +227,51 @@ void LiftShootingSystem::runningCostGradient(int, const VectorNd& x, const Vecto
 }
 
 void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s,
-                                     std::vector<Row>& rows) const {
+                                     std::vector<Row>& rows, const NodeDerivatives* d) const {
   const Coordinates& c = lift_.coordinates();
-  const int n = static_cast<int>(lift_.dofCount());
+  const int n = static_cast<int>(lift_.dofCount()), nxu = 2 * n + controlSize();
   const bool values = s != nullptr;
-  const auto add = [&rows](double value, double lower, double upper, double scale) {
-    rows.push_back({value, lower, upper, scale});
-  };
   const PhaseForces* f = values ? &s->forces : nullptr;
   Model& m = const_cast<LiftModel&>(lift_).mutableModel();
   const int phase = node.phase;
+  const ConstraintRows& set_rows = phases_[static_cast<size_t>(phase)].rows;
   const bool phase2_start = phase == 1 && node.index_in_phase == 0;
   const bool phase3_start = phase == 2 && node.index_in_phase == 0;
+
+  // Gradients over [x, u, node time, phase start, phase duration], built only with d.
+  using Gradient = Eigen::RowVectorXd;
+  const auto add = [&](double value, double lower, double upper, double scale,
+                       const std::function<Gradient()>& gradient) {
+    rows.push_back({value, lower, upper, scale, d ? gradient() : Gradient()});
+  };
+  const auto zero = [nxu] { return Gradient(Gradient::Zero(nxu + 3)); };
+  const auto unit = [&](int column) {  // x column: q_i is i, qdot_i is n + i
+    Gradient g = zero();
+    g[column] = 1.;
+    return g;
+  };
+  const auto units = [&](std::initializer_list<int> columns) {
+    Gradient g = zero();
+    for (int column : columns)
+      g[column] += 1.;
+    return g;
+  };
+  const auto multiplier = [&](int row) {
+    Gradient g = zero();
+    g.head(nxu) = d->dlambda.row(row);
+    return g;
+  };
+  const auto in_q = [&](const Eigen::Ref<const Eigen::RowVectorXd>& dq) {
+    Gradient g = zero();
+    g.head(n) = dq;
+    return g;
+  };
+  const auto point_jacobian = [&](unsigned int body, const Vector3d& point) {
+    MatrixNd J = MatrixNd::Zero(3, n);
+    CalcPointJacobian(m, s->q, body, point, J, false);
+    return J;
+  };
+  if (d) UpdateKinematicsCustom(m, &s->q, &s->qdot, nullptr);
 
   // (b) start: pose (15), exo consistency (9 weld errors), all velocities zero.
   const bool reduced = formulation_.reduced_coordinates;
@@ -305,15 +279,15 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
     // The dependent coordinates start at the start pose by construction.
     const std::vector<int> independent = compactIndependentCoordinates(c);
     for (int i : independent)
-      add(values ? s->q[i] : 0., start_pose_[i], start_pose_[i], 1.);
+      add(values ? s->q[i] : 0., start_pose_[i], start_pose_[i], 1., [&] { return unit(i); });
     if (!formulation_.authors_boundary_conditions)  // else only G qdot = 0: implied
       for (int i : independent)
-        add(values ? s->qdot[i] : 0., 0., 0., 1.);
+        add(values ? s->qdot[i] : 0., 0., 0., 1., [&] { return unit(n + i); });
   }
   if (node.node == 0 && !reduced) {
     for (int k = 0; k < 15; ++k) {
       const int i = c.box_x + k;
-      add(values ? s->q[i] : 0., start_pose_[i], start_pose_[i], 1.);
+      add(values ? s->q[i] : 0., start_pose_[i], start_pose_[i], 1., [&] { return unit(i); });
     }
     if (lift_.hasExo()) {
       VectorNd err = VectorNd::Zero(phases_[0].set.size());
@@ -322,20 +296,30 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
         CalcConstraintsPositionError(m, s->q, cs, err, true);
       }
       for (int w = 0; w < 3; ++w)
-        for (int k = 0; k < 3; ++k)
-          add(err[phases_[0].rows.exo_weld[w] + k], 0., 0., 1.);
+        for (int k = 0; k < 3; ++k) {
+          const int row = phases_[0].rows.exo_weld[w] + k;
+          add(err[row], 0., 0., 1., [&] { return in_q(d->constraint.derr_dq.row(row)); });
+        }
     }
     if (formulation_.authors_boundary_conditions) {
       // Only the phase-1 constraint velocities G qdot (feet, box, exo welds).
-      const ConstraintSet& set = phases_[0].set;
+      ConstraintSet& set = const_cast<ConstraintSet&>(phases_[0].set);
       VectorNd errd = VectorNd::Zero(set.size());
-      if (values)
-        CalcConstraintsVelocityError(m, s->q, s->qdot, const_cast<ConstraintSet&>(set), errd, true);
+      if (values) CalcConstraintsVelocityError(m, s->q, s->qdot, set, errd, true);
+      std::vector<bool> reports(set.size(), false);  // rows with a velocity-level error
+      for (const auto& constraint : set.constraints)
+        for (unsigned int k = 0; k < constraint->getConstraintSize(); ++k)
+          reports[constraint->getConstraintIndex() + k] = constraint->getVelocityLevelError(k);
       for (Eigen::Index r = 0; r < errd.size(); ++r)
-        add(errd[r], 0., 0., 1.);
+        add(errd[r], 0., 0., 1., [&] {
+          Gradient g = zero();
+          if (reports[static_cast<size_t>(r)])
+            g.head(2 * n) << d->constraint.dvel_dq.row(r), d->G.row(r);
+          return g;
+        });
     } else {
       for (int i = 0; i < n; ++i)
-        add(values ? s->qdot[i] : 0., 0., 0., 1.);
+        add(values ? s->qdot[i] : 0., 0., 0., 1., [&] { return unit(n + i); });
     }
   }
   // (c) start of phase 2: the grip point reaches the handle, hand pitch = box pitch.
@@ -352,24 +336,51 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
                    s->q[c.elbow] + s->q[c.wrist];
       box_pitch = s->q[c.box_pitch];
     }
-    add(grip.x() - handle.x(), 0., 0., 0.01);
-    add(grip.z() - handle.z(), 0., 0., 0.01);
-    add(vgrip.x() - vhandle.x(), 0., 0., 0.1);
-    add(vgrip.z() - vhandle.z(), 0., 0., 0.1);
-    add(hand_pitch - box_pitch, 0., 0., 0.1);
+    MatrixNd J, dv_dq;  // of grip - handle: position and velocity
+    if (d) {
+      J = point_jacobian(lift_.hand, points::grip) - point_jacobian(lift_.box, points::box_handle);
+      MatrixNd dv_handle, unused_a, unused_ad;
+      const VectorNd no_qddot = VectorNd::Zero(n);
+      Data& data = m.internalData();
+      CalcPointAccelerationDerivatives(m, data, s->q, s->qdot, no_qddot, lift_.hand, points::grip,
+                                       dv_dq, unused_a, unused_ad);
+      CalcPointAccelerationDerivatives(m, data, s->q, s->qdot, no_qddot, lift_.box,
+                                       points::box_handle, dv_handle, unused_a, unused_ad);
+      dv_dq -= dv_handle;
+    }
+    for (int axis : {0, 2})
+      add(grip[axis] - handle[axis], 0., 0., 0.01, [&] { return in_q(J.row(axis)); });
+    for (int axis : {0, 2})
+      add(vgrip[axis] - vhandle[axis], 0., 0., 0.1, [&] {
+        Gradient g = zero();
+        g.head(2 * n) << dv_dq.row(axis), J.row(axis);
+        return g;
+      });
+    add(hand_pitch - box_pitch, 0., 0., 0.1, [&] {
+      Gradient g = units({c.pelvis_pitch, c.lumbar1, c.lumbar2, c.shoulder, c.elbow, c.wrist});
+      g[c.box_pitch] -= 1.;
+      return g;
+    });
     double w_hand = 0., w_box = 0.;
     if (values) {
       w_hand = s->qdot[c.pelvis_pitch] + s->qdot[c.lumbar1] + s->qdot[c.lumbar2] +
                s->qdot[c.shoulder] + s->qdot[c.elbow] + s->qdot[c.wrist];
       w_box = s->qdot[c.box_pitch];
     }
-    add(w_hand - w_box, 0., 0., 0.1);
+    add(w_hand - w_box, 0., 0., 0.1, [&] {
+      Gradient g = units({n + c.pelvis_pitch, n + c.lumbar1, n + c.lumbar2, n + c.shoulder,
+                          n + c.elbow, n + c.wrist});
+      g[n + c.box_pitch] -= 1.;
+      return g;
+    });
   }
   // (d) start of phase 3: the weld carries the whole box weight, no shear, no moment.
   if (phase3_start) {
-    add(values ? f->hand_weld.fx : 0., 0., 0., kForceScale);
-    add(values ? f->hand_weld.fz : 0., -kBoxWeight, -kBoxWeight, kForceScale);
-    add(values ? f->hand_weld.my : 0., 0., 0., 10.);
+    const int weld = set_rows.hand_weld;
+    add(values ? f->hand_weld.fx : 0., 0., 0., kForceScale, [&] { return multiplier(weld); });
+    add(values ? f->hand_weld.fz : 0., -kBoxWeight, -kBoxWeight, kForceScale,
+        [&] { return multiplier(weld + 1); });
+    add(values ? f->hand_weld.my : 0., 0., 0., 10., [&] { return multiplier(weld + 2); });
   }
   // (e) end: knee, pelvis pitch and lumbar 1 at the recorded end pose; joints at rest.
   if (node.last) {
@@ -377,55 +388,79 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
     const int model_index[3] = {c.knee, c.pelvis_pitch, c.lumbar1};
     for (int k = 0; k < 3; ++k)
       add(values ? s->q[model_index[k]] : 0., kEventPoses[3][human_only[k]],
-          kEventPoses[3][human_only[k]], 1.);
+          kEventPoses[3][human_only[k]], 1., [&] { return unit(model_index[k]); });
     if (formulation_.authors_boundary_conditions) {
       for (int j : {c.pelvis_x, c.pelvis_z, c.pelvis_pitch, c.box_x, c.box_z, c.box_pitch})
-        add(values ? s->qdot[j] : 0., 0., 0., 1.);
+        add(values ? s->qdot[j] : 0., 0., 0., 1., [&] { return unit(n + j); });
     } else {
       for (int j : c.actuatedHumanJoints())
-        if (!reduced || j != c.lumbar2) add(values ? s->qdot[j] : 0., 0., 0., 1.);
+        if (!reduced || j != c.lumbar2)
+          add(values ? s->qdot[j] : 0., 0., 0., 1., [&] { return unit(n + j); });
     }
   }
   // (a) path constraints. The lumbar coupling is implied where all velocities
   // are zero, and everywhere when it is a row of the dynamics.
   const bool at_rest = !formulation_.authors_boundary_conditions && (node.node == 0 || node.last);
   if (!formulation_.lumbar_coupling_in_dynamics && !at_rest)
-    add(values ? s->qdot[c.lumbar1] - s->qdot[c.lumbar2] : 0., 0., 0., 1.);
+    add(values ? s->qdot[c.lumbar1] - s->qdot[c.lumbar2] : 0., 0., 0., 1., [&] {
+      Gradient g = unit(n + c.lumbar1);
+      g[n + c.lumbar2] -= 1.;
+      return g;
+    });
   // With the coupling in the dynamics its torque pair must vanish at every node,
   // so that the node dynamics are exactly the spec's (MTGs alone drive each joint).
   if (formulation_.lumbar_coupling_in_dynamics) {
-    const int row = phases_[static_cast<size_t>(phase)].rows.lumbar_coupling;
-    add(values ? s->lambda[row] : 0., 0., 0., 10.);
+    const int row = set_rows.lumbar_coupling;
+    add(values ? s->lambda[row] : 0., 0., 0., 10., [&] { return multiplier(row); });
   }
-  add(values ? f->heel.fz : 0., 0., kInf, kForceScale);
-  add(values ? f->toe_z : 0., 0., kInf, kForceScale);
+  add(values ? f->heel.fz : 0., 0., kInf, kForceScale, [&] { return multiplier(set_rows.heel_z); });
+  add(values ? f->toe_z : 0., 0., kInf, kForceScale, [&] { return multiplier(set_rows.toe_z); });
   const double normal = values ? f->heel.fz + f->toe_z : 0.;
-  add(values ? kFriction * normal + f->heel.fx : 0., 0., kInf, kForceScale);
-  add(values ? kFriction * normal - f->heel.fx : 0., 0., kInf, kForceScale);
+  for (const double side : {1., -1.})
+    add(values ? kFriction * normal + side * f->heel.fx : 0., 0., kInf, kForceScale, [&] {
+      return Gradient(kFriction * (multiplier(set_rows.heel_z) + multiplier(set_rows.toe_z)) +
+                      side * multiplier(set_rows.heel_x));
+    });
   if (phase >= 1) {
-    double knee_clearance = 0., hip_clearance = 0.;
-    if (values) {
-      const Vector3d knee = CalcBodyToBaseCoordinates(m, s->q, lift_.shank, Vector3d::Zero(), true);
-      const Vector3d hip = CalcBodyToBaseCoordinates(m, s->q, lift_.thigh, Vector3d::Zero(), false);
-      const Vector3d bottom =
-          CalcBodyToBaseCoordinates(m, s->q, lift_.box, points::box_bottom, false);
-      const Vector3d top = CalcBodyToBaseCoordinates(m, s->q, lift_.box, points::box_top, false);
-      const double th = s->q[c.box_pitch];
-      const auto box_x = [th](const Vector3d& d) {
-        return std::cos(th) * d.x() - std::sin(th) * d.z();
-      };
-      knee_clearance = box_x(bottom - knee);
-      hip_clearance = box_x(top - hip);
-    }
-    add(knee_clearance, kLegClearance, kInf, 0.1);
-    add(hip_clearance, kLegClearance, kInf, 0.1);
+    // Box-axis distances: box_x(d) = cos(th) d_x - sin(th) d_z with th the box pitch.
+    const double th = values ? s->q[c.box_pitch] : 0.;
+    const auto clearance = [&](unsigned int body, const Vector3d& body_point,
+                               const Vector3d& box_point, bool update) {
+      const Vector3d gap = CalcBodyToBaseCoordinates(m, s->q, lift_.box, box_point, update) -
+                           CalcBodyToBaseCoordinates(m, s->q, body, body_point, false);
+      return std::cos(th) * gap.x() - std::sin(th) * gap.z();
+    };
+    const auto clearance_gradient = [&](unsigned int body, const Vector3d& body_point,
+                                        const Vector3d& box_point) {
+      const Vector3d gap = CalcBodyToBaseCoordinates(m, s->q, lift_.box, box_point, false) -
+                           CalcBodyToBaseCoordinates(m, s->q, body, body_point, false);
+      const MatrixNd J = point_jacobian(lift_.box, box_point) - point_jacobian(body, body_point);
+      Gradient g = in_q(std::cos(th) * J.row(0) - std::sin(th) * J.row(2));
+      g[c.box_pitch] += -std::sin(th) * gap.x() - std::cos(th) * gap.z();
+      return g;
+    };
+    const double knee_clearance =
+        values ? clearance(lift_.shank, Vector3d::Zero(), points::box_bottom, true) : 0.;
+    const double hip_clearance =
+        values ? clearance(lift_.thigh, Vector3d::Zero(), points::box_top, false) : 0.;
+    add(knee_clearance, kLegClearance, kInf, 0.1,
+        [&] { return clearance_gradient(lift_.shank, Vector3d::Zero(), points::box_bottom); });
+    add(hip_clearance, kLegClearance, kInf, 0.1,
+        [&] { return clearance_gradient(lift_.thigh, Vector3d::Zero(), points::box_top); });
   }
   if (phase == 1) {
     // Vertical hand force only, growing linearly to the box weight (§7.3).
-    const double ramp = -kBoxWeight * (node.time - node.phase_start) / node.phase_duration;
-    add(values ? f->grip.fx : 0., 0., 0., kForceScale);
-    add(values ? f->proximal_x : 0., 0., 0., kForceScale);
-    add(values ? f->grip.fz - ramp : 0., 0., 0., kForceScale);
+    const double elapsed = node.time - node.phase_start, duration = node.phase_duration;
+    const double ramp = -kBoxWeight * elapsed / duration;
+    add(values ? f->grip.fx : 0., 0., 0., kForceScale, [&] { return multiplier(set_rows.grip_x); });
+    add(values ? f->proximal_x : 0., 0., 0., kForceScale,
+        [&] { return multiplier(set_rows.proximal_x); });
+    add(values ? f->grip.fz - ramp : 0., 0., 0., kForceScale, [&] {
+      Gradient g = multiplier(set_rows.grip_z);
+      g.tail(3) << kBoxWeight / duration, -kBoxWeight / duration,
+          -kBoxWeight * elapsed / (duration * duration);
+      return g;
+    });
   }
 }
 
@@ -443,6 +478,32 @@ void LiftShootingSystem::nodeConstraints(const ocp::NodeInfo& node, const Vector
   c.resize(static_cast<Eigen::Index>(rows.size()));
   for (size_t k = 0; k < rows.size(); ++k)
     c[static_cast<Eigen::Index>(k)] = rows[k].value;
+}
+
+void LiftShootingSystem::nodeConstraintJacobian(const ocp::NodeInfo& node, const VectorNd& x,
+                                                const VectorNd& u, VectorNd& c, MatrixNd& dc_dx,
+                                                MatrixNd& dc_du, MatrixNd& dc_dtime) {
+  const int n = static_cast<int>(lift_.dofCount()), nu = controlSize();
+  PhaseConstraints& pc = phases_[static_cast<size_t>(node.phase)];
+  LiftNodeState s;
+  NodeDerivatives d;
+  MatrixNd derivatives;
+  s.q = x.head(n), s.qdot = x.tail(n);
+  constrainedDynamicsDerivatives(node.phase, x, u, s.qddot, s.lambda, derivatives, &d.constraint);
+  s.forces = lift_.forces(pc, s.q, s.lambda);
+  d.dlambda = derivatives.bottomRows(static_cast<Eigen::Index>(pc.set.size()));
+  d.G = pc.set.G;
+  std::vector<Row> rows;
+  collectRows(node, &s, rows, &d);
+  const Eigen::Index count = static_cast<Eigen::Index>(rows.size());
+  c.resize(count), dc_dx.resize(count, 2 * n), dc_du.resize(count, nu), dc_dtime.resize(count, 3);
+  for (Eigen::Index k = 0; k < count; ++k) {
+    const Row& row = rows[static_cast<size_t>(k)];
+    c[k] = row.value;
+    dc_dx.row(k) = row.gradient.head(2 * n);
+    dc_du.row(k) = row.gradient.segment(2 * n, nu);
+    dc_dtime.row(k) = row.gradient.tail(3);
+  }
 }
 
 void LiftShootingSystem::nodeConstraintBounds(const ocp::NodeInfo& node, VectorNd& lower,

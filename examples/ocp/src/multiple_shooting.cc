@@ -116,6 +116,30 @@ void ShootingSystem::runningCostGradient(int phase, const VectorNd& x, const Vec
     Lu[j] = derivative(up[j]);
 }
 
+void ShootingSystem::nodeConstraintJacobian(const NodeInfo& node, const VectorNd& x,
+                                            const VectorNd& u, VectorNd& c, MatrixNd& dc_dx,
+                                            MatrixNd& dc_du, MatrixNd& dc_dtime) {
+  nodeConstraints(node, x, u, c);
+  const Eigen::Index m = c.size();
+  dc_dx.resize(m, x.size()), dc_du.resize(m, u.size()), dc_dtime.resize(m, 3);
+  VectorNd xx = x, uu = u, plus, minus;
+  const auto central = [&](double& v, const NodeInfo& info) {
+    const double original = v, step = 1e-6 * std::max(1., std::fabs(v));
+    v = original + step, nodeConstraints(info, xx, uu, plus);
+    v = original - step, nodeConstraints(info, xx, uu, minus);
+    v = original;
+    return VectorNd((plus - minus) / (2. * step));
+  };
+  for (Eigen::Index j = 0; j < x.size(); ++j)
+    dc_dx.col(j) = central(xx[j], node);
+  for (Eigen::Index j = 0; j < u.size(); ++j)
+    dc_du.col(j) = central(uu[j], node);
+  NodeInfo shifted = node;
+  double* const fields[3] = {&shifted.time, &shifted.phase_start, &shifted.phase_duration};
+  for (int k = 0; k < 3; ++k)
+    dc_dtime.col(k) = central(*fields[k], shifted);
+}
+
 void ShootingSystem::stateBounds(const NodeInfo&, VectorNd& lower, VectorNd& upper) const {
   lower = VectorNd::Constant(stateSize(), -kInfinity);
   upper = VectorNd::Constant(stateSize(), kInfinity);
@@ -427,9 +451,9 @@ void MultipleShootingProblem::evaluate(const VectorNd& z, double& f, VectorNd& g
       if (h >= 0) jacobian[entry++] = -S(i, S.cols() - 1) * ddelta_dh / row_scale;
     }
   }
-  // Node constraints and their derivatives by central differences (cheap
-  // next to the intervals; they may depend on time through the durations),
-  // node by node on the threads.
+  // Node constraints and their derivatives (the system's nodeConstraintJacobian), node by
+  // node on the threads. A node's time is phase_start + duration * index / intervals and
+  // phase_start the sum of the earlier durations: the chain to the durations.
   nodeConstraintValues(t, g);
   std::vector<MatrixNd> node_derivatives(static_cast<size_t>(node_count_));
   const std::string error = forEachItemOnThreads(
@@ -437,27 +461,35 @@ void MultipleShootingProblem::evaluate(const VectorNd& z, double& f, VectorNd& g
       [&](size_t thread, int k) {
         const int m = node_rows_[static_cast<size_t>(k) + 1] - node_rows_[static_cast<size_t>(k)];
         if (m == 0) return;
-        ShootingSystem& system = *systems_[thread];
         const NodeInfo info = nodeInfo(k, t.durations);
-        VectorNd x = t.states[static_cast<size_t>(k)], u = t.controls[static_cast<size_t>(k)];
-        VectorNd plus, minus;
+        VectorNd c;
+        MatrixNd dc_dx, dc_du, dc_dtime;
+        systems_[thread]->nodeConstraintJacobian(info, t.states[static_cast<size_t>(k)],
+                                                 t.controls[static_cast<size_t>(k)], c, dc_dx,
+                                                 dc_du, dc_dtime);
+        if (dc_dx.rows() != m || dc_dx.cols() != nx_ || dc_du.rows() != m || dc_du.cols() != nu_ ||
+            dc_dtime.rows() != m || dc_dtime.cols() != 3) {
+          std::ostringstream msg;
+          msg << "nodeConstraintJacobian returned " << dc_dx.rows() << "x" << dc_dx.cols() << ", "
+              << dc_du.rows() << "x" << dc_du.cols() << " and " << dc_dtime.rows() << "x"
+              << dc_dtime.cols() << " matrices, expected " << m << "x" << nx_ << ", " << m << "x"
+              << nu_ << " and " << m << "x3";
+          throw RBDLSizeMismatchError(msg.str());
+        }
         MatrixNd& D = node_derivatives[static_cast<size_t>(k)];
         D.resize(m, nx_ + nu_ + static_cast<int>(phases_.size()));
-        for (int j = 0; j < nx_ + nu_; ++j) {
-          double& v = j < nx_ ? x[j] : u[j - nx_];
-          const double original = v, step = 1e-6 * std::max(1., std::fabs(v));
-          v = original + step, system.nodeConstraints(info, x, u, plus);
-          v = original - step, system.nodeConstraints(info, x, u, minus);
-          v = original;
-          D.col(j) = (plus - minus) / (2. * step);
-        }
+        D.leftCols(nx_) = dc_dx;
+        D.middleCols(nx_, nu_) = dc_du;
         for (size_t p = 0; p < phases_.size(); ++p) {
-          if (duration_index_[p] < 0) continue;
-          std::vector<double> d = t.durations;
-          const double step = 1e-6 * std::max(1., d[p]);
-          d[p] = t.durations[p] + step, system.nodeConstraints(nodeInfo(k, d), x, u, plus);
-          d[p] = t.durations[p] - step, system.nodeConstraints(nodeInfo(k, d), x, u, minus);
-          D.col(nx_ + nu_ + static_cast<int>(p)) = (plus - minus) / (2. * step);
+          const int phase = static_cast<int>(p);
+          const double dtime_dduration =
+              phase < info.phase ? 1.
+              : phase == info.phase
+                  ? static_cast<double>(info.index_in_phase) / phases_[p].intervals
+                  : 0.;
+          D.col(nx_ + nu_ + phase) = dtime_dduration * dc_dtime.col(0);
+          if (phase < info.phase) D.col(nx_ + nu_ + phase) += dc_dtime.col(1);
+          if (phase == info.phase) D.col(nx_ + nu_ + phase) += dc_dtime.col(2);
         }
       },
       [](int k) { return "node " + std::to_string(k); });

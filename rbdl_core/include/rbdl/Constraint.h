@@ -51,6 +51,20 @@ struct ConstraintCache {
   ConstraintCache() {}
 };
 
+/// Sinew: derivatives of the constraint terms of the constrained dynamics
+/// H qdd + C = tau + G^T lambda, G qdd = gamma, with lambda and qdd held fixed
+/// (base coordinates; per unit of q and qdot; n = qdot_size, m = rows of the
+/// set). gamma is without Baumgarte terms. Filled by CalcConstraintsDerivatives.
+struct ConstraintDerivatives {
+  Math::MatrixNd dGTlambda_dq;  ///< n x n: d(G(q)^T lambda)/dq
+  Math::MatrixNd dacc_dq;       ///< m x n: d(G(q) qdd - gamma(q, qdot))/dq
+  Math::MatrixNd dacc_dqdot;    ///< m x n: d(G(q) qdd - gamma(q, qdot))/dqdot
+  Math::MatrixNd dvel_dq;       ///< m x n: d(G(q) qdot)/dq
+  /// m x n: d(position error)/dq (CalcConstraintsPositionError; zero rows for
+  /// rows without a position-level error).
+  Math::MatrixNd derr_dq;
+};
+
 /// Base class of all constraints (a group of rows of the constraint set);
 /// user constraints derive from it and implement the pure virtual methods.
 class RBDL_DLLAPI Constraint {
@@ -142,6 +156,18 @@ class RBDL_DLLAPI Constraint {
       std::vector<Math::SpatialTransform>& constraintBodyFramesOutput,
       std::vector<Math::SpatialVector>& constraintForcesOutput, ConstraintCache& cache,
       bool resolveAllInRootFrame, bool updateKinematics);
+
+  /// Sinew: adds this constraint's part of `out` (sized and zeroed by
+  /// CalcConstraintsDerivatives): its rows of dacc_dq, dacc_dqdot, dvel_dq and derr_dq,
+  /// and its term of dGTlambda_dq with its entries of LagrangeMultipliersSys.
+  /// `data` holds the kinematics of Q, QDot and QDDot. The built-in contact and
+  /// loop constraints implement it; the default throws
+  /// RBDLMissingImplementationError naming the constraint.
+  virtual void calcDerivativesData(const Model& model, Data& data, const double time,
+                                   const Math::VectorNd& Q, const Math::VectorNd& QDot,
+                                   const Math::VectorNd& QDDot,
+                                   const Math::VectorNd& LagrangeMultipliersSys,
+                                   ConstraintDerivatives& out, ConstraintCache& cache);
 
   // ------------------------------------------------------------ helpers
 

@@ -59,6 +59,11 @@ class RBDL_DLLAPI LoopConstraint : public DataConstraint {
                              const Math::VectorNd& Q, const Math::VectorNd& QDot,
                              const Math::MatrixNd& GSys, Math::VectorNd& derrSysOutput,
                              ConstraintCache& cache, bool updateKinematics) override;
+  void calcDerivativesData(const Model& model, Data& data, const double time,
+                           const Math::VectorNd& Q, const Math::VectorNd& QDot,
+                           const Math::VectorNd& QDDot,
+                           const Math::VectorNd& LagrangeMultipliersSys, ConstraintDerivatives& out,
+                           ConstraintCache& cache) override;
   void calcConstraintForcesData(const Model& model, Data& data, const double time,
                                 const Math::VectorNd& Q, const Math::VectorNd& QDot,
                                 const Math::MatrixNd& GSys,

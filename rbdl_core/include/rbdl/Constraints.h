@@ -450,6 +450,27 @@ RBDL_DLLAPI void ForwardDynamicsContactsKokkevis(const Model& model, Data& data,
                                                  const Math::VectorNd& Tau, ConstraintSet& CS,
                                                  Math::VectorNd& QDDotOutput);
 
+// ------------------------------------------------- Sinew: derivatives
+
+/// Derivatives of the constraint terms of the constrained dynamics at Q, QDot,
+/// QDDot with the multipliers lambda (CS.size(), the sign of CS.force) held
+/// fixed: d(G^T lambda)/dq, d(G QDDot - gamma)/dq and /dqdot, d(G QDot)/dq, and
+/// the derivative of the position error (see ConstraintDerivatives; base
+/// coordinates). With the derivatives of
+/// InverseDynamics (rbdl/Derivatives.h) and the KKT matrix of the solve they
+/// give the exact derivatives of QDDot and of the multipliers. Each group
+/// computes its own part (Constraint::calcDerivativesData): contact and loop
+/// constraints do. Throws RBDLMissingImplementationError naming a group with
+/// Baumgarte stabilisation enabled or without calcDerivativesData, and the
+/// errors of InverseDynamicsDerivatives for the state and joints; outputs
+/// resized as needed. With update_kinematics false, `data` must hold the
+/// kinematics of Q, QDot and QDDot.
+RBDL_DLLAPI void CalcConstraintsDerivatives(const Model& model, Data& data, const Math::VectorNd& Q,
+                                            const Math::VectorNd& QDot, const Math::VectorNd& QDDot,
+                                            const Math::VectorNd& lambda, ConstraintSet& CS,
+                                            ConstraintDerivatives& out,
+                                            bool update_kinematics = true);
+
 }  // namespace RigidBodyDynamics
 
 #endif

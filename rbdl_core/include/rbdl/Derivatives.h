@@ -67,10 +67,38 @@ RBDL_DLLAPI void ForwardDynamicsDerivatives(
 /// da_dqdot. The other two follow without work: dv_p/dQDot = da_p/dQDDot = the
 /// point Jacobian (CalcPointJacobian). body_id may be a fixed body. Same joints,
 /// sizes and errors as InverseDynamicsDerivatives; outputs resized as needed.
+/// With update_kinematics false, `data` must hold the kinematics of Q, QDot
+/// and QDDot (UpdateKinematics) already.
 RBDL_DLLAPI void CalcPointAccelerationDerivatives(
     const Model& model, Data& data, const Math::VectorNd& Q, const Math::VectorNd& QDot,
     const Math::VectorNd& QDDot, unsigned int body_id, const Math::Vector3d& point_position,
-    Math::MatrixNd& dv_dq, Math::MatrixNd& da_dq, Math::MatrixNd& da_dqdot);
+    Math::MatrixNd& dv_dq, Math::MatrixNd& da_dq, Math::MatrixNd& da_dqdot,
+    bool update_kinematics = true);
+
+/// The same for the 6D point velocity [w; v_p] and classical acceleration
+/// [alpha; a_p] of CalcPointVelocity6D and CalcPointAcceleration6D (angular
+/// rows first, base coordinates): each output 6 x qdot_size. Their QDot and
+/// QDDot derivatives are CalcPointJacobian6D.
+RBDL_DLLAPI void CalcPointAcceleration6DDerivatives(
+    const Model& model, Data& data, const Math::VectorNd& Q, const Math::VectorNd& QDot,
+    const Math::VectorNd& QDDot, unsigned int body_id, const Math::Vector3d& point_position,
+    Math::MatrixNd& dv_dq, Math::MatrixNd& da_dq, Math::MatrixNd& da_dqdot,
+    bool update_kinematics = true);
+
+/// Derivative with respect to Q (qdot_size x qdot_size) of the generalised
+/// force tau = J6(Q)^T W of a wrench W = [moment (N m); force (N)] in base
+/// coordinates acting at a point fixed on a body (point in body coordinates,
+/// m; the moment is about the point), with J6 = CalcPointJacobian6D. dW_dq
+/// (6 x qdot_size) is W's own dependence on Q, e.g. a force along an axis that
+/// turns with a body; nullptr when W is constant in base coordinates. This is
+/// the constraint-force term G^T lambda of a contact or loop constraint.
+/// Same joints and errors as InverseDynamicsDerivatives; RBDLSizeMismatchError
+/// names a dW_dq of the wrong size, RBDLInvalidParameterError a non-finite W.
+/// With update_kinematics false, `data` must hold the positions of Q.
+RBDL_DLLAPI void CalcPointJacobian6DTransposeDerivative(
+    const Model& model, Data& data, const Math::VectorNd& Q, unsigned int body_id,
+    const Math::Vector3d& point_position, const Math::SpatialVector& W, const Math::MatrixNd* dW_dq,
+    Math::MatrixNd& dtau_dq, bool update_kinematics = true);
 
 }  // namespace RigidBodyDynamics
 

@@ -50,7 +50,7 @@ class CompactLiftSystem : public ocp::ShootingSystem {
   void dynamics(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot) override;
   /// The full system's Jacobian chained with d x_full / d x_r: the position
   /// part N = [I; -G_d^-1 G_i] from the constraint Jacobian, the velocity part
-  /// d(N qdot_i)/d q_i by forward differences (relative step 1e-7).
+  /// d(N qdot_i)/d q_i from d(G qdot)/dq (CalcConstraintsDerivatives): exact.
   void dynamicsJacobian(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot,
                         MatrixNd& A, MatrixNd& B) override;
   double runningCost(int phase, const VectorNd& x, const VectorNd& u) override;
@@ -59,6 +59,10 @@ class CompactLiftSystem : public ocp::ShootingSystem {
   int nodeConstraintCount(const ocp::NodeInfo& node) const override;
   void nodeConstraints(const ocp::NodeInfo& node, const VectorNd& x, const VectorNd& u,
                        VectorNd& c) override;
+  /// The full system's exact node Jacobian chained with d x_full / d x_r.
+  void nodeConstraintJacobian(const ocp::NodeInfo& node, const VectorNd& x, const VectorNd& u,
+                              VectorNd& c, MatrixNd& dc_dx, MatrixNd& dc_du,
+                              MatrixNd& dc_dtime) override;
   void nodeConstraintBounds(const ocp::NodeInfo& node, VectorNd& lower,
                             VectorNd& upper) const override;
   VectorNd nodeConstraintScale(const ocp::NodeInfo& node) const override;
@@ -89,9 +93,12 @@ class CompactLiftSystem : public ocp::ShootingSystem {
   /// Exo coordinates of q that close the phase's three welds (Newton); throws
   /// RBDLError naming the phase and the residual when they do not close.
   void closeExoWelds(int phase, VectorNd& q);
-  /// Full rates and the map N = d q / d q_i at q.
+  /// d x_full / d x_r at x (exact), with full_x = fullState(phase, x).
+  MatrixNd fullStateJacobian(int phase, const VectorNd& x, VectorNd& full_x);
+  /// Full rates and the map N = d q / d q_i at q; Gd_lu, when given, receives the LU
+  /// of the eliminated rows' Jacobian in the dependent coordinates.
   void fullRates(int phase, const VectorNd& q, const VectorNd& qdot_independent, VectorNd& qdot,
-                 MatrixNd* N);
+                 MatrixNd* N, Eigen::PartialPivLU<MatrixNd>* Gd_lu = nullptr);
 
   LiftShootingSystem full_;
   std::vector<int> independent_, dependent_;

@@ -77,9 +77,9 @@ class LiftShootingSystem : public ocp::ShootingSystem {
   void dynamics(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot) override;
   /// Differentiates the KKT conditions at the solved (qddot, lambda):
   /// KKT [d qddot; -d lambda] = d tau - dR with R = [H qddot + C - G^T lambda;
-  /// G qddot - gamma]. d tau (MTGs, damping, motors) is exact; dR/d(q, qdot)
-  /// comes from forward differences of R (relative step 1e-7), which needs no
-  /// factorisation and no MTG evaluation. B is exact.
+  /// G qddot - gamma], solved with the LU of the forward dynamics. d tau (MTGs,
+  /// damping, motors) and dR/d(q, qdot) (InverseDynamicsDerivatives,
+  /// CalcConstraintsDerivatives) are analytic: A and B are exact.
   void dynamicsJacobian(int phase, const VectorNd& x, const VectorNd& u, VectorNd& xdot,
                         MatrixNd& A, MatrixNd& B) override;
   double runningCost(int phase, const VectorNd& x, const VectorNd& u) override;
@@ -88,6 +88,13 @@ class LiftShootingSystem : public ocp::ShootingSystem {
   int nodeConstraintCount(const ocp::NodeInfo& node) const override;
   void nodeConstraints(const ocp::NodeInfo& node, const VectorNd& x, const VectorNd& u,
                        VectorNd& c) override;
+  /// Exact: the force rows are multipliers, whose derivatives come from the KKT solve of
+  /// dynamicsJacobian; the pose, grip and clearance rows from point Jacobians and
+  /// CalcPointAccelerationDerivatives; the exo weld errors and the authors' boundary rows
+  /// from CalcConstraintsDerivatives; the phase-2 force ramp depends on the node time.
+  void nodeConstraintJacobian(const ocp::NodeInfo& node, const VectorNd& x, const VectorNd& u,
+                              VectorNd& c, MatrixNd& dc_dx, MatrixNd& dc_du,
+                              MatrixNd& dc_dtime) override;
   void nodeConstraintBounds(const ocp::NodeInfo& node, VectorNd& lower,
                             VectorNd& upper) const override;
   VectorNd nodeConstraintScale(const ocp::NodeInfo& node) const override;
@@ -111,9 +118,24 @@ class LiftShootingSystem : public ocp::ShootingSystem {
  private:
   struct Row {
     double value, lower, upper, scale;
+    /// With derivatives: d value / d[x, u, node time, phase start, phase duration].
+    Eigen::RowVectorXd gradient;
   };
-  /// The rows of §7.3 at a node; values only when `state` is given.
-  void collectRows(const ocp::NodeInfo& node, LiftNodeState* state, std::vector<Row>& rows) const;
+  /// What the exact node derivatives need beyond the state: the multipliers'
+  /// derivatives [d lambda/dx, d lambda/du] and the phase set's G and derivatives.
+  struct NodeDerivatives {
+    MatrixNd dlambda, G;
+    RigidBodyDynamics::ConstraintDerivatives constraint;
+  };
+  /// (qddot, lambda) at (x, u) and d[qddot; lambda]/d[x, u], (n + m) x (2n + nu), exact;
+  /// `constraint` receives the constraint terms' derivatives it used.
+  void constrainedDynamicsDerivatives(
+      int phase, const VectorNd& x, const VectorNd& u, VectorNd& qddot, VectorNd& lambda,
+      MatrixNd& derivatives, RigidBodyDynamics::ConstraintDerivatives* constraint = nullptr);
+  /// The rows of §7.3 at a node; values only when `state` is given, and their
+  /// gradients too when `derivatives` is.
+  void collectRows(const ocp::NodeInfo& node, LiftNodeState* state, std::vector<Row>& rows,
+                   const NodeDerivatives* derivatives = nullptr) const;
   void buildPhases();
 
   LiftModel lift_;

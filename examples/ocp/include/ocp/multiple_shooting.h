@@ -64,6 +64,14 @@ class ShootingSystem {
   virtual void nodeConstraints(const NodeInfo&, const VectorNd& x, const VectorNd& u, VectorNd& c) {
     (void)x, (void)u, c.resize(0);
   }
+  /// c = nodeConstraints(node, x, u) and its derivatives: dc_dx (rows x stateSize()), dc_du
+  /// (rows x controlSize()) and dc_dtime (rows x 3: with respect to node.time,
+  /// node.phase_start and node.phase_duration, in s, each with the other two fixed; the
+  /// problem chains them to the phase durations). The default takes central differences
+  /// of nodeConstraints(); override with exact derivatives.
+  virtual void nodeConstraintJacobian(const NodeInfo& node, const VectorNd& x, const VectorNd& u,
+                                      VectorNd& c, MatrixNd& dc_dx, MatrixNd& dc_du,
+                                      MatrixNd& dc_dtime);
   virtual void nodeConstraintBounds(const NodeInfo&, VectorNd& lower, VectorNd& upper) const {
     lower.resize(0), upper.resize(0);
   }
