@@ -214,10 +214,15 @@ TEST(Derivatives, PointJacobianTransposeMatchesAutomaticDifferentiation) {
     std::mt19937 rng(17);
     const VectorNd q = randomQ(model, rng);
     const unsigned int bodies = static_cast<unsigned int>(model.mBodies.size());
-    for (unsigned int body = 1; body < bodies; ++body) {
+    std::vector<unsigned int> ids;
+    for (unsigned int b = 1; b < bodies; ++b)
+      ids.push_back(b);
+    for (unsigned int f = 0; f < model.mFixedBodies.size(); ++f)
+      ids.push_back(model.fixed_body_discriminator + f);
+    for (size_t i = 0; i < ids.size(); ++i) {
+      const unsigned int body = ids[i], other = ids[(7 * i + 3) % ids.size()];
       const Vector3d point(randomVector(3, rng, 0.5));
       const SpatialVector W0(randomVector(6, rng, 2.));
-      const unsigned int other = 1 + (body * 7) % (bodies - 1);
       for (bool turning : {false, true}) {
         DataTpl<AD> data_ad(model);
         const VectorAD q_ad = seed(q, n, 0);
@@ -283,10 +288,10 @@ VectorNd constraintTerms(const Model& model, ConstraintSet& cs, const VectorNd& 
 
 }  // namespace
 
-// Contacts (two normals on one point) and loops (six axes between two bodies, two
-// between a body and the base) on the random trees: CalcConstraintsDerivatives
-// against central differences of G, gamma, G qd and the position errors as the set
-// computes them.
+// Contacts (two normals on one point, one on a fixed body) and loops (six axes between
+// two bodies, two between a body and the base, two from a fixed body) on the random trees:
+// CalcConstraintsDerivatives against central differences of G, gamma, G qd and the position errors
+// as the set computes them.
 TEST(Derivatives, ConstraintTermsMatchCentralDifferences) {
   for (const auto& named : coordinateModels()) {
     Model model = named.second;
@@ -304,6 +309,14 @@ TEST(Derivatives, ConstraintTermsMatchCentralDifferences) {
     for (int axis : {1, 3})
       cs.AddLoopConstraint(0, last - 1, randomTransform(rng), Xs,
                            SpatialVector(SpatialVector::Unit(axis)), false, 0.1, "to base");
+    if (!model.mFixedBodies.empty()) {  // a fixed body as contact body and as predecessor
+      const unsigned int fixed = model.fixed_body_discriminator;
+      cs.AddContactConstraint(fixed, Vector3d(randomVector(3, rng, 0.4)), Vector3d(0., 1., 0.),
+                              "fixed contact");
+      for (int axis : {0, 5})
+        cs.AddLoopConstraint(fixed, 3, Xp, Xs, SpatialVector(SpatialVector::Unit(axis)), false, 0.1,
+                             "from fixed");
+    }
     cs.Bind(model);
     const int m = static_cast<int>(cs.size());
     const VectorNd q = randomQ(model, rng), qd = randomVector(n, rng, 2.),

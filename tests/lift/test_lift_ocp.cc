@@ -1,5 +1,6 @@
 // The lift study's OCP (examples/lift/lift_ocp.h): constraint rows per node
 // (lift-model.md §7.3), the dynamics Jacobian, the initial guess (§7.7).
+#include "error_message.h"
 #include "jacobian_check.h"
 #include "lift/lift_ocp.h"
 
@@ -108,6 +109,25 @@ TEST(LiftOcp, NodeConstraintJacobianMatchesCentralDifferences) {
             system, problem.nodeInfo(k, guess.durations), x, u);
       }
     }
+}
+
+TEST(LiftOcp, ArgumentsThatDoNotFitAreErrors) {
+  using sinew_test::errorMessage;
+  LiftShootingSystem human(Case::HumanOnly, {2, 2, 2});
+  const VectorNd x = VectorNd::Zero(human.stateSize()), u = VectorNd::Zero(human.controlSize());
+  VectorNd xdot, c;
+  MatrixNd A, B, dc_dx, dc_du, dc_dt;
+  EXPECT_NE(errorMessage([&] { human.dynamics(3, x, u, xdot); }).find("phase 3 does not exist"),
+            std::string::npos);
+  EXPECT_NE(errorMessage([&] {
+              human.dynamicsJacobian(0, VectorNd::Zero(5), u, xdot, A, B);
+            }).find("expected a state of size 30 and 18 controls, got 5 and 18"),
+            std::string::npos);
+  const ocp::NodeInfo node{0, 0, 0, 0., 0., 1.5, false};
+  EXPECT_NE(errorMessage([&] {
+              human.nodeConstraintJacobian(node, x, VectorNd::Zero(2), c, dc_dx, dc_du, dc_dt);
+            }).find("got 30 and 2"),
+            std::string::npos);
 }
 
 // The coupling row is an equal and opposite pair of lumbar torques: the coupled

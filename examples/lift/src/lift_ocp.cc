@@ -141,7 +141,21 @@ LiftNodeState LiftShootingSystem::evaluateNode(int phase, const VectorNd& x, con
   return s;
 }
 
+void LiftShootingSystem::checkArguments(const char* what, int phase, const VectorNd& x,
+                                        const VectorNd& u) const {
+  std::ostringstream msg;
+  if (phase < 0 || phase >= static_cast<int>(phases_.size()))
+    msg << "phase " << phase << " does not exist (expected 0, 1 or 2)";
+  else if (x.size() != stateSize() || u.size() != controlSize())
+    msg << "expected a state of size " << stateSize() << " and " << controlSize()
+        << " controls, got " << x.size() << " and " << u.size();
+  else
+    return;
+  throw Errors::RBDLSizeMismatchError(std::string("lift OCP, ") + what + ": " + msg.str());
+}
+
 LiftNodeState LiftShootingSystem::accelerations(int phase, const VectorNd& x, const VectorNd& u) {
+  checkArguments("accelerations", phase, x, u);
   const int n = static_cast<int>(lift_.dofCount());
   LiftNodeState s;
   s.q = x.head(n), s.qdot = x.tail(n);
@@ -163,6 +177,7 @@ void LiftShootingSystem::constrainedDynamicsDerivatives(int phase, const VectorN
                                                         const VectorNd& u, VectorNd& qddot,
                                                         VectorNd& lambda, MatrixNd& derivatives,
                                                         ConstraintDerivatives* constraint) {
+  checkArguments("dynamics derivatives", phase, x, u);
   const int n = static_cast<int>(lift_.dofCount()), nx = 2 * n, nu = controlSize();
   Model& model = lift_.mutableModel();
   ConstraintSet& cs = phases_[static_cast<size_t>(phase)].set;

@@ -128,6 +128,13 @@ void ShootingSystem::nodeConstraintJacobian(const NodeInfo& node, const VectorNd
     v = original + step, nodeConstraints(info, xx, uu, plus);
     v = original - step, nodeConstraints(info, xx, uu, minus);
     v = original;
+    if (plus.size() != m || minus.size() != m) {
+      std::ostringstream msg;
+      msg << "ShootingSystem::nodeConstraintJacobian, node " << node.node
+          << ": nodeConstraints returned " << plus.size() << " and " << minus.size()
+          << " rows at the perturbed points, expected " << m;
+      throw RBDLSizeMismatchError(msg.str());
+    }
     return VectorNd((plus - minus) / (2. * step));
   };
   for (Eigen::Index j = 0; j < x.size(); ++j)

@@ -2,7 +2,9 @@
 /// Sinew addition (not in RBDL 3.3): analytic first derivatives of the
 /// recursive Newton-Euler algorithm (InverseDynamics) and of forward dynamics
 /// (ForwardDynamics), in the style of Carpentier and Mansard, "Analytical
-/// derivatives of rigid body dynamics algorithms" (RSS 2018).
+/// derivatives of rigid body dynamics algorithms" (RSS 2018), and of point
+/// kinematics and point wrenches (the building blocks of the constraint
+/// derivatives, CalcConstraintsDerivatives in rbdl/Constraints.h).
 ///
 /// Units: tau in N m or N per coordinate, q in rad or m, qdot in rad/s or m/s.
 /// For a spherical joint (quaternion in q) the columns "with respect to q" are

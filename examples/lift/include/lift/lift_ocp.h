@@ -132,6 +132,9 @@ class LiftShootingSystem : public ocp::ShootingSystem {
   void constrainedDynamicsDerivatives(
       int phase, const VectorNd& x, const VectorNd& u, VectorNd& qddot, VectorNd& lambda,
       MatrixNd& derivatives, RigidBodyDynamics::ConstraintDerivatives* constraint = nullptr);
+  /// Throws RBDLSizeMismatchError naming `what` for a phase, state or control that does
+  /// not fit.
+  void checkArguments(const char* what, int phase, const VectorNd& x, const VectorNd& u) const;
   /// The rows of §7.3 at a node; values only when `state` is given, and their
   /// gradients too when `derivatives` is.
   void collectRows(const ocp::NodeInfo& node, LiftNodeState* state, std::vector<Row>& rows,
