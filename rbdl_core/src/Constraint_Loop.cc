@@ -169,16 +169,15 @@ void LoopConstraint::calcDerivativesData(const Model& model, Data& data, const d
   Jp.setZero(), Js.setZero();
   CalcPointJacobian6D<double>(model, data, Q, bodyIds[0], bodyFrames[0].r, Jp, false);
   CalcPointJacobian6D<double>(model, data, Q, bodyIds[1], bodyFrames[1].r, Js, false);
-  const SpatialVector dV =
-      CalcPointVelocity6D<double>(model, data, Q, QDot, bodyIds[1], bodyFrames[1].r, false) -
+  const SpatialVector Vp =
       CalcPointVelocity6D<double>(model, data, Q, QDot, bodyIds[0], bodyFrames[0].r, false);
+  const SpatialVector dV =
+      CalcPointVelocity6D<double>(model, data, Q, QDot, bodyIds[1], bodyFrames[1].r, false) - Vp;
   const SpatialVector dA = CalcPointAcceleration6D<double>(model, data, Q, QDot, QDDot, bodyIds[1],
                                                            bodyFrames[1].r, false) -
                            CalcPointAcceleration6D<double>(model, data, Q, QDot, QDDot, bodyIds[0],
                                                            bodyFrames[0].r, false);
-  const Vector3d omega_p =
-      CalcPointVelocity6D<double>(model, data, Q, QDot, bodyIds[0], bodyFrames[0].r, false)
-          .head<3>();
+  const Vector3d omega_p = Vp.head<3>();
   // Position error d = [vee of R's skew part; R_P^T (r_S - r_P)] with R = R_P^T R_S: a
   // change of q_j turns R by [u]x R, u = R_P^T (w_S - w_P), whose skew part's vee is
   // (tr(R) I - R) u / 2, and turns R_P^T by -R_P^T [w_P]x.
