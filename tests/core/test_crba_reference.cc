@@ -1,10 +1,15 @@
 // The joint-space inertia matrix of the CRBA against its definition
 // H = sum_k J_k^T I_k J_k (J_k the body spatial Jacobian in body coordinates),
-// and the single-axis fast paths of CRBA, RNEA and ABA (RevoluteX/Y/Z) against
-// the general-axis code (the same joints as JointTypeRevolute with axes
-// e_x, e_y, e_z, and as -e_x), to 1e-12.
+// and the signed-axis fast paths of CRBA, RNEA and ABA (RevoluteX/Y/Z, and
+// Revolute or zero-pitch Helical joints about +-e_k) against the general code
+// (the same joints as custom joints), to 1e-12 (ABA 1e-10).
 #include <gtest/gtest.h>
 #include <rbdl/rbdl.h>
+#include <rbdl/tpl/JointTpl.h>
+
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "test_helpers.h"
 
@@ -31,27 +36,66 @@ double maxAbsDifference(const MatrixNd& a, const MatrixNd& b) {
   return (a - b).cwiseAbs().maxCoeff();
 }
 
-/// A branched tree of single-axis revolute joints. With `general_axes`
-/// each RevoluteX/Y/Z joint is replaced by JointTypeRevolute about the same
-/// unit axis, which takes the general code paths; `flip` turns every
-/// third joint about -e_x (a joint of type JointTypeHelical without pitch).
-Model revoluteTree(bool general_axes, bool flip) {
+/// A revolute joint about `axis` through RBDL's CustomJoint contract: it takes
+/// the general code paths of every algorithm, the reference of the fast paths.
+struct CustomAxisRevolute : public CustomJoint {
+  explicit CustomAxisRevolute(const Vector3d& rotation_axis) : axis(rotation_axis) {
+    mDoFCount = 1;
+    S = MatrixNd::Zero(6, 1);
+    S.block<3, 1>(0, 0) = axis;
+    d_u = MatrixNd::Zero(1, 1);
+  }
+  void jcalc(Model& model, unsigned int joint_id, const VectorNd& q,
+             const VectorNd& qdot) override {
+    const unsigned int qi = model.mJoints[joint_id].q_index;
+    model.X_J[joint_id] = Xrot(q[qi], axis);
+    model.v_J[joint_id] = S * qdot[qi];
+    model.c_J[joint_id].setZero();
+  }
+  void jcalc_X_lambda_S(Model& model, unsigned int joint_id, const VectorNd& q) override {
+    model.X_lambda[joint_id] = Xrot(q[model.mJoints[joint_id].q_index], axis) * model.X_T[joint_id];
+  }
+  Vector3d axis;
+};
+
+enum class AxisJoints { kUnitTypes, kRevoluteType, kCustom };
+
+/// The signed axis of joint k of revoluteTree: x, y, z in turn, every third
+/// one (with `flip`) about -e_x.
+Vector3d treeAxis(int k, bool flip) {
+  return flip && k % 3 == 0 ? Vector3d(-1., 0., 0.) : Vector3d(Vector3d::Unit(k % 3));
+}
+
+/// A branched tree of single-axis revolute joints about treeAxis(k, flip):
+/// - kUnitTypes: RevoluteX/Y/Z, and the flipped ones as Joint(SpatialVector)
+///   (a zero-pitch Helical joint, as the URDF reader makes for "-1 0 0");
+/// - kRevoluteType: JointTypeRevolute about each signed axis;
+/// - kCustom: CustomAxisRevolute, the general code paths.
+/// The first two take the signed-axis fast paths (checked by the test).
+Model revoluteTree(AxisJoints kind, bool flip,
+                   std::vector<std::unique_ptr<CustomAxisRevolute> >& customs) {
   std::mt19937 rng(11);
   Model model;
   model.gravity = Vector3d(0.3, -9.81, 0.2);
   std::vector<unsigned int> ids{0};
   for (int k = 0; k < 9; ++k) {
-    const int axis = k % 3;
-    Joint joint;
-    if (flip && k % 3 == 0) {
-      joint = Joint(SpatialVector(-1., 0., 0., 0., 0., 0.));
-    } else if (general_axes) {
-      joint = Joint(JointTypeRevolute, Vector3d::Unit(axis));
-    } else {
-      joint = Joint(static_cast<JointType>(JointTypeRevoluteX + axis));
-    }
+    const Vector3d axis = treeAxis(k, flip);
     const unsigned int parent = ids[static_cast<size_t>(k) / 2];
-    ids.push_back(model.AddBody(parent, randomTransform(rng), joint, randomBody(rng)));
+    const SpatialTransform X_T = randomTransform(rng);
+    const Body body = randomBody(rng);
+    if (kind == AxisJoints::kCustom) {
+      customs.emplace_back(new CustomAxisRevolute(axis));
+      ids.push_back(model.AddBodyCustomJoint(parent, X_T, customs.back().get(), body));
+      continue;
+    }
+    Joint joint;
+    if (kind == AxisJoints::kRevoluteType)
+      joint = Joint(JointTypeRevolute, axis);
+    else if (axis[k % 3] < 0.)
+      joint = Joint(SpatialVector(axis[0], axis[1], axis[2], 0., 0., 0.));
+    else
+      joint = Joint(static_cast<JointType>(JointTypeRevoluteX + k % 3));
+    ids.push_back(model.AddBody(parent, X_T, joint, body));
   }
   return model;
 }
@@ -80,33 +124,46 @@ TEST(CRBAReference, EqualsSumOfJacobianProductsOnRandomTrees) {
 
 TEST(CRBAReference, UnitAxisJointsEqualGeneralAxisJoints) {
   for (bool flip : {false, true}) {
-    Model unit = revoluteTree(false, flip);
-    Model general = revoluteTree(true, flip);
-    ASSERT_EQ(unit.mJoints[2].mJointType, JointTypeRevoluteY);
-    ASSERT_EQ(general.mJoints[2].mJointType, JointTypeRevolute);
-    const unsigned int n = unit.qdot_size;
+    std::vector<std::unique_ptr<CustomAxisRevolute> > customs;
+    Model general = revoluteTree(AxisJoints::kCustom, flip, customs);
+    const unsigned int n = general.qdot_size;
     std::mt19937 rng(23);
-    const VectorNd q = randomQ(unit, rng), qd = randomVector(n, rng), qdd = randomVector(n, rng);
-
-    MatrixNd H_unit = MatrixNd::Zero(n, n), H_general = MatrixNd::Zero(n, n);
-    CompositeRigidBodyAlgorithm(unit, q, H_unit);
+    const VectorNd q = randomQ(general, rng), qd = randomVector(n, rng), qdd = randomVector(n, rng);
+    MatrixNd H_general = MatrixNd::Zero(n, n);
     CompositeRigidBodyAlgorithm(general, q, H_general);
     const double scale = std::max(1., H_general.cwiseAbs().maxCoeff());
-    EXPECT_LE(maxAbsDifference(H_unit, H_general), 1e-12 * scale) << "flip " << flip;
-    EXPECT_LE(maxAbsDifference(H_unit, inertiaMatrixFromJacobians(unit, q)), 1e-12 * scale);
-
-    VectorNd tau_unit(n), tau_general(n);
-    InverseDynamics(unit, q, qd, qdd, tau_unit);
+    EXPECT_LE(maxAbsDifference(H_general, inertiaMatrixFromJacobians(general, q)), 1e-12 * scale);
+    VectorNd tau_general(n), qdd_general(n);
     InverseDynamics(general, q, qd, qdd, tau_general);
-    const double tau_scale = std::max(1., tau_general.cwiseAbs().maxCoeff());
-    EXPECT_LE((tau_unit - tau_general).cwiseAbs().maxCoeff(), 1e-12 * tau_scale);
-
-    VectorNd qdd_unit(n), qdd_general(n);
-    ForwardDynamics(unit, q, qd, tau_general, qdd_unit);
     ForwardDynamics(general, q, qd, tau_general, qdd_general);
-    EXPECT_LE((qdd_unit - qdd).cwiseAbs().maxCoeff(),
-              1e-10 * std::max(1., qdd.cwiseAbs().maxCoeff()));
-    EXPECT_LE((qdd_unit - qdd_general).cwiseAbs().maxCoeff(),
-              1e-10 * std::max(1., qdd.cwiseAbs().maxCoeff()));
+    const double tau_scale = std::max(1., tau_general.cwiseAbs().maxCoeff());
+    const double qdd_scale = std::max(1., qdd.cwiseAbs().maxCoeff());
+    EXPECT_LE((qdd_general - qdd).cwiseAbs().maxCoeff(), 1e-10 * qdd_scale);
+
+    for (AxisJoints kind : {AxisJoints::kUnitTypes, AxisJoints::kRevoluteType}) {
+      Model fast = revoluteTree(kind, flip, customs);
+      const std::string what =
+          std::string(kind == AxisJoints::kUnitTypes ? "unit types" : "Revolute") +
+          (flip ? ", flipped" : "");
+      for (unsigned int i = 1; i < fast.mJoints.size(); ++i) {
+        const auto axis = Internal::unitRotationAxis(fast.mJoints[i]);
+        const Vector3d expected = treeAxis(static_cast<int>(i) - 1, flip);
+        ASSERT_TRUE(axis) << what << ", joint " << i << " takes the general path";
+        EXPECT_EQ(axis.sign * Vector3d::Unit(axis.index), expected) << what << ", joint " << i;
+      }
+      MatrixNd H = MatrixNd::Zero(n, n);
+      CompositeRigidBodyAlgorithm(fast, q, H);
+      EXPECT_LE(maxAbsDifference(H, H_general), 1e-12 * scale) << what;
+      VectorNd tau(n), qdd_fast(n);
+      InverseDynamics(fast, q, qd, qdd, tau);
+      EXPECT_LE((tau - tau_general).cwiseAbs().maxCoeff(), 1e-12 * tau_scale) << what;
+      ForwardDynamics(fast, q, qd, tau_general, qdd_fast);
+      EXPECT_LE((qdd_fast - qdd_general).cwiseAbs().maxCoeff(), 1e-10 * qdd_scale) << what;
+      // The Data forms share the code; check one of them on a fresh Data too.
+      Data data(fast);
+      MatrixNd H_data = MatrixNd::Zero(n, n);
+      CompositeRigidBodyAlgorithm(fast, data, q, H_data);
+      EXPECT_LE(maxAbsDifference(H_data, H_general), 1e-12 * scale) << what << " (Data form)";
+    }
   }
 }

@@ -46,6 +46,9 @@ TEST(SpatialRigidBodyInertia, OperationsMatchMatrixForms) {
             .norm(),
         1e-12);
     EXPECT_LT(((I + J).toMatrix() - 2.0 * I.toMatrix()).norm(), 1e-13);
+    SpatialRigidBodyInertia K = X.applyTranspose(I);
+    K += I;
+    EXPECT_LT((K.toMatrix() - X.applyTranspose(I).toMatrix() - I.toMatrix()).norm(), 1e-13);
     // Articulated-inertia transform without 6x6 products.
     SpatialMatrix IA = SpatialMatrix::Zero();
     const SpatialMatrix A = I.toMatrix() + crossm(v) * crossm(v).transpose();

@@ -83,6 +83,21 @@ struct SpatialRigidBodyInertiaTpl {
 
   /// Spatial momentum I * v of a motion v = [w; v_O].
   SVec operator*(const SVec& mv) const {
+    if constexpr (std::is_floating_point<S>::value) {
+      // Written out: Eigen's 3-vector code stores entries one by one and
+      // reloads them as packets, which stalls store forwarding (a third of
+      // the CRBA's time on the quadrupeds).
+      const S w0 = mv[0], w1 = mv[1], w2 = mv[2], v0 = mv[3], v1 = mv[4], v2 = mv[5];
+      const S h0 = h[0], h1 = h[1], h2 = h[2];
+      SVec f;
+      f[0] = Ixx * w0 + Iyx * w1 + Izx * w2 + (h1 * v2 - h2 * v1);
+      f[1] = Iyx * w0 + Iyy * w1 + Izy * w2 + (h2 * v0 - h0 * v2);
+      f[2] = Izx * w0 + Izy * w1 + Izz * w2 + (h0 * v1 - h1 * v0);
+      f[3] = m * v0 - (h1 * w2 - h2 * w1);
+      f[4] = m * v1 - (h2 * w0 - h0 * w2);
+      f[5] = m * v2 - (h0 * w1 - h1 * w0);
+      return f;
+    }
     const Vec3 w = mv.template head<3>();
     const Vec3 vo = mv.template tail<3>();
     SVec f;
@@ -102,7 +117,11 @@ struct SpatialRigidBodyInertiaTpl {
   /// Adds rbi (same frame) to this inertia.
   SpatialRigidBodyInertiaTpl& operator+=(const SpatialRigidBodyInertiaTpl& rbi) {
     m += rbi.m;
-    h += rbi.h;
+    // Entry by entry: Eigen's packet update of h, next to the scalar members,
+    // stalls store forwarding in the CRBA's chain of composite inertias.
+    h[0] += rbi.h[0];
+    h[1] += rbi.h[1];
+    h[2] += rbi.h[2];
     Ixx += rbi.Ixx;
     Iyx += rbi.Iyx;
     Iyy += rbi.Iyy;
@@ -249,6 +268,28 @@ struct SpatialTransformTpl {
     // I_A = E^T I E - rx (E^T h)x - (h_A)x rx; with a x b x = b a^T - (a.b) 1
     // the cross terms are -h r^T - r h_A^T + (r.h + r.h_A) 1 (h = E^T h_B),
     // so only the lower triangle of E^T I E needs products.
+    if constexpr (std::is_floating_point<S>::value) {
+      // Written out like apply(): half the time of Eigen's 3x3 expressions
+      // (CRBA on the quadrupeds, -march=native).
+      S Eh[3], hA[3], IE[3][3];
+      for (int a = 0; a < 3; ++a) {
+        Eh[a] = E(0, a) * rbi.h[0] + E(1, a) * rbi.h[1] + E(2, a) * rbi.h[2];
+        hA[a] = Eh[a] + rbi.m * r[a];
+      }
+      const S J[3][3] = {
+          {rbi.Ixx, rbi.Iyx, rbi.Izx}, {rbi.Iyx, rbi.Iyy, rbi.Izy}, {rbi.Izx, rbi.Izy, rbi.Izz}};
+      for (int k = 0; k < 3; ++k)
+        for (int b = 0; b < 3; ++b)
+          IE[k][b] = J[k][0] * E(0, b) + J[k][1] * E(1, b) + J[k][2] * E(2, b);
+      const S diagonal = r[0] * (Eh[0] + hA[0]) + r[1] * (Eh[1] + hA[1]) + r[2] * (Eh[2] + hA[2]);
+      auto entry = [&](int a, int b) {
+        return E(0, a) * IE[0][b] + E(1, a) * IE[1][b] + E(2, a) * IE[2][b] - Eh[a] * r[b] -
+               r[a] * hA[b];
+      };
+      return SpatialRigidBodyInertiaTpl<S>(rbi.m, Vec3(hA[0], hA[1], hA[2]), entry(0, 0) + diagonal,
+                                           entry(1, 0), entry(1, 1) + diagonal, entry(2, 0),
+                                           entry(2, 1), entry(2, 2) + diagonal);
+    }
     const Vec3 E_T_h = E.transpose() * rbi.h;
     const Vec3 h_A = E_T_h + rbi.m * r;
     const Mat3 IE = rbi.inertia() * E;
@@ -299,6 +340,18 @@ struct SpatialTransformTpl {
 
   /// Composition: (X1 * X2) v == X1 (X2 v).
   SpatialTransformTpl operator*(const SpatialTransformTpl& XT) const {
+    if constexpr (std::is_floating_point<S>::value) {
+      // Written out like apply(): half the time of Eigen's 3x3 product code
+      // (the X_base chain of CRBA, RNEA and ABA).
+      SpatialTransformTpl X;
+      const Mat3& B = XT.E;
+      for (int c = 0; c < 3; ++c)
+        for (int k = 0; k < 3; ++k)
+          X.E(k, c) = E(k, 0) * B(0, c) + E(k, 1) * B(1, c) + E(k, 2) * B(2, c);
+      for (int k = 0; k < 3; ++k)
+        X.r[k] = XT.r[k] + B(0, k) * r[0] + B(1, k) * r[1] + B(2, k) * r[2];
+      return X;
+    }
     return SpatialTransformTpl(E * XT.E, XT.r + XT.E.transpose() * r);
   }
   /// this = this * XT.
@@ -400,6 +453,18 @@ inline SpatialMatrix crossm(const SpatialVector& v) {
 template <typename S>
 inline Eigen::Matrix<S, 6, 1> crossmTpl(const Eigen::Matrix<S, 6, 1>& v1,
                                         const Eigen::Matrix<S, 6, 1>& v2) {
+  if constexpr (std::is_floating_point<S>::value) {  // written out, see RBI operator*
+    const S a0 = v1[0], a1 = v1[1], a2 = v1[2], b0 = v1[3], b1 = v1[4], b2 = v1[5];
+    const S c0 = v2[0], c1 = v2[1], c2 = v2[2], d0 = v2[3], d1 = v2[4], d2 = v2[5];
+    Eigen::Matrix<S, 6, 1> r;
+    r[0] = a1 * c2 - a2 * c1;
+    r[1] = a2 * c0 - a0 * c2;
+    r[2] = a0 * c1 - a1 * c0;
+    r[3] = (a1 * d2 - a2 * d1) + (b1 * c2 - b2 * c1);
+    r[4] = (a2 * d0 - a0 * d2) + (b2 * c0 - b0 * c2);
+    r[5] = (a0 * d1 - a1 * d0) + (b0 * c1 - b1 * c0);
+    return r;
+  }
   const Eigen::Matrix<S, 3, 1> w1 = v1.template head<3>();
   Eigen::Matrix<S, 6, 1> r;
   r.template head<3>() = w1.cross(v2.template head<3>());
@@ -426,6 +491,18 @@ inline SpatialMatrix crossf(const SpatialVector& v) {
 template <typename S>
 inline Eigen::Matrix<S, 6, 1> crossfTpl(const Eigen::Matrix<S, 6, 1>& v,
                                         const Eigen::Matrix<S, 6, 1>& f) {
+  if constexpr (std::is_floating_point<S>::value) {  // written out, see RBI operator*
+    const S a0 = v[0], a1 = v[1], a2 = v[2], b0 = v[3], b1 = v[4], b2 = v[5];
+    const S n0 = f[0], n1 = f[1], n2 = f[2], f0 = f[3], f1 = f[4], f2 = f[5];
+    Eigen::Matrix<S, 6, 1> r;
+    r[0] = (a1 * n2 - a2 * n1) + (b1 * f2 - b2 * f1);
+    r[1] = (a2 * n0 - a0 * n2) + (b2 * f0 - b0 * f2);
+    r[2] = (a0 * n1 - a1 * n0) + (b0 * f1 - b1 * f0);
+    r[3] = a1 * f2 - a2 * f1;
+    r[4] = a2 * f0 - a0 * f2;
+    r[5] = a0 * f1 - a1 * f0;
+    return r;
+  }
   const Eigen::Matrix<S, 3, 1> w = v.template head<3>();
   Eigen::Matrix<S, 6, 1> r;
   r.template head<3>() =

@@ -46,9 +46,9 @@ void rneaForwardPass(const Model& model, DataTpl<T>& data, const Math::VectorNTp
   for (unsigned int i = 1; i < n; ++i) {
     forwardVelocityStep(model, data, i, Q, QDot);
     data.a[i] = data.X_lambda[i].apply(data.a[model.lambda[i]]) + data.c[i];
-    const int axis = unitRotationAxis(model.mJoints[i]);
-    if (QDDot && axis >= 0) {
-      data.a[i][axis] += (*QDDot)[model.mJoints[i].q_index];
+    const CoordinateRotationAxis axis = unitRotationAxis(model.mJoints[i]);
+    if (QDDot && axis) {
+      data.a[i][axis.index] += T(axis.sign) * (*QDDot)[model.mJoints[i].q_index];
     } else if (QDDot) {
       const unsigned int qi = model.mJoints[i].q_index;
       visitMotionSubspace(model, data, i, [&](const auto& S) {
@@ -68,9 +68,9 @@ template <typename T>
 void rneaBackwardPass(const Model& model, DataTpl<T>& data, Math::VectorNTpl<T>& Tau) {
   for (unsigned int i = static_cast<unsigned int>(model.mBodies.size()) - 1; i > 0; --i) {
     const unsigned int qi = model.mJoints[i].q_index;
-    const int axis = unitRotationAxis(model.mJoints[i]);
-    if (axis >= 0) {
-      Tau[qi] = data.f[i][axis];
+    const CoordinateRotationAxis axis = unitRotationAxis(model.mJoints[i]);
+    if (axis) {
+      Tau[qi] = T(axis.sign) * data.f[i][axis.index];
     } else {
       visitMotionSubspace(model, data, i, [&](const auto& S) {
         constexpr int C = std::decay_t<decltype(S)>::ColsAtCompileTime;
@@ -135,10 +135,10 @@ void abaBackwardForward(const char* function, const Model& model, DataTpl<T>& da
       Ia = data.IA[i] - UDinv * U3.transpose();
       pa = data.pA[i] + UDinv * data.multdof3_u[i];
     } else {
-      const int axis = unitRotationAxis(joint);
-      if (axis >= 0) {  // S = e_axis: U is a column of IA
-        data.U[i] = data.IA[i].col(axis);
-        data.d[i] = data.U[i][axis];
+      const CoordinateRotationAxis axis = unitRotationAxis(joint);
+      if (axis) {  // S = +-e_axis: U is +-a column of IA, d a diagonal entry
+        data.U[i] = T(axis.sign) * data.IA[i].col(axis.index);
+        data.d[i] = data.IA[i](axis.index, axis.index);
       } else {
         data.U[i].noalias() = data.IA[i] * data.S[i];
         data.d[i] = data.S[i].dot(data.U[i]);
@@ -146,7 +146,8 @@ void abaBackwardForward(const char* function, const Model& model, DataTpl<T>& da
       const double d_value = scalarValue(data.d[i]);
       if (!(d_value > 0.) || !std::isfinite(d_value))
         throwSingularJoint(function, model, i, d_value);
-      data.u[i] = Tau[qi] - (axis >= 0 ? data.pA[i][axis] : T(data.S[i].dot(data.pA[i])));
+      data.u[i] =
+          Tau[qi] - (axis ? T(axis.sign) * data.pA[i][axis.index] : T(data.S[i].dot(data.pA[i])));
       if (lambda == 0) continue;
       const SVec U_over_d = data.U[i] / data.d[i];
       Ia = data.IA[i] - U_over_d * data.U[i].transpose();
@@ -176,9 +177,9 @@ void abaBackwardForward(const char* function, const Model& model, DataTpl<T>& da
       ai += data.multdof3_S[i] * qdd3;
     } else {
       QDDot[qi] = (data.u[i] - data.U[i].dot(ai)) / data.d[i];
-      const int axis = unitRotationAxis(joint);
-      if (axis >= 0)
-        ai[axis] += QDDot[qi];
+      const CoordinateRotationAxis axis = unitRotationAxis(joint);
+      if (axis)
+        ai[axis.index] += T(axis.sign) * QDDot[qi];
       else
         ai += data.S[i] * QDDot[qi];
     }
@@ -219,22 +220,54 @@ void NonlinearEffects(const Model& model, DataTpl<T>& data, const Math::VectorNT
 namespace Internal {
 
 /// Column(s) q_index.. of data.S_base: the motion subspace of joint i in base
-/// coordinates, X_base^-1 S_i. A RevoluteX/Y/Z axis e_k becomes
-/// [w; r x w] with w = E^T e_k, row k of E.
+/// coordinates, X_base^-1 S_i. A rotation about +-e_k becomes +-[w; r x w]
+/// with w = E^T e_k, row k of E; the spherical joint's S = [1; 0] and the
+/// translation's S = [0; 1] give [w; r x w] and [0; w] for its three rows.
 template <typename T>
 inline void writeBaseMotionSubspace(const Model& model, DataTpl<T>& data, unsigned int i) {
-  const unsigned int qi = model.mJoints[i].q_index;
+  const Joint& joint = model.mJoints[i];
+  const unsigned int qi = joint.q_index;
   const Math::SpatialTransformTpl<T>& X = data.X_base[i];
-  const int axis = unitRotationAxis(model.mJoints[i]);
-  if (axis >= 0) {
-    const Math::Vector3Tpl<T> w = X.E.row(axis).transpose();
-    data.S_base.col(qi) << w, X.r.cross(w);
+  auto rotation_column = [&](int k, const T& sign, unsigned int column) {
+    const T w0 = sign * X.E(k, 0), w1 = sign * X.E(k, 1), w2 = sign * X.E(k, 2);
+    T* S = data.S_base.col(column).data();
+    S[0] = w0, S[1] = w1, S[2] = w2;
+    S[3] = X.r[1] * w2 - X.r[2] * w1;
+    S[4] = X.r[2] * w0 - X.r[0] * w2;
+    S[5] = X.r[0] * w1 - X.r[1] * w0;
+  };
+  if (const CoordinateRotationAxis axis = unitRotationAxis(joint)) {
+    rotation_column(axis.index, T(axis.sign), qi);
+    return;
+  }
+  if (joint.mJointType == JointTypeSpherical) {
+    for (int k = 0; k < 3; ++k)
+      rotation_column(k, T(1), qi + k);
+    return;
+  }
+  if (joint.mJointType == JointTypeTranslationXYZ) {
+    for (int k = 0; k < 3; ++k) {
+      T* S = data.S_base.col(qi + k).data();
+      S[0] = S[1] = S[2] = T(0);
+      S[3] = X.E(k, 0), S[4] = X.E(k, 1), S[5] = X.E(k, 2);
+    }
     return;
   }
   visitMotionSubspace(model, data, i, [&](const auto& S) {
     for (Eigen::Index k = 0; k < S.cols(); ++k)
       data.S_base.col(qi + k) = inverseApply<T>(X, Math::SpatialVectorTpl<T>(S.col(k)));
   });
+}
+
+/// s . F for a column s of S_base; written out for floating-point scalars,
+/// a third faster than Eigen's dot of a dynamic-matrix column.
+template <typename T>
+inline T dotBaseColumn(const T* s, const Math::SpatialVectorTpl<T>& F) {
+  if constexpr (std::is_floating_point<T>::value) {
+    return (s[0] * F[0] + s[1] * F[1]) + (s[2] * F[2] + s[3] * F[3]) + (s[4] * F[4] + s[5] * F[5]);
+  } else {
+    return Eigen::Map<const Eigen::Matrix<T, 6, 1> >(s).dot(F);
+  }
 }
 
 }  // namespace Internal
@@ -261,15 +294,18 @@ void CompositeRigidBodyAlgorithm(const Model& model, DataTpl<T>& data, const Mat
   // Children have larger ids, so Ic_base[i] holds the whole subtree when i is
   // reached. lambda_q (1-based) walks from a DoF through its joint's earlier
   // DoFs to the root: the rows of H that are non-zero in that column.
+  const T* S_base = data.S_base.data();  // 6 x qdot_size, column-major
+  T* H_data = H.data();
+  const Eigen::Index ld = H.outerStride();
   for (unsigned int i = n - 1; i > 0; --i) {
     const Joint& joint = model.mJoints[i];
     for (unsigned int col = joint.q_index; col < joint.q_index + joint.mDoFCount; ++col) {
       const Math::SpatialVectorTpl<T> F =
           data.Ic_base[i] * Math::SpatialVectorTpl<T>(data.S_base.col(col));
       for (unsigned int row = col + 1; row != 0; row = model.lambda_q[row]) {
-        const T h = data.S_base.col(row - 1).dot(F);
-        H(row - 1, col) = h;
-        H(col, row - 1) = h;
+        const T h = Internal::dotBaseColumn(S_base + 6 * (row - 1), F);
+        H_data[(row - 1) + ld * col] = h;
+        H_data[col + ld * (row - 1)] = h;
       }
     }
     const unsigned int lambda = model.lambda[i];

@@ -86,18 +86,39 @@ inline void eulerAxes(JointType type, int axes[3]) {
   }
 }
 
-/// Index (0, 1, 2) of the coordinate axis of a RevoluteX/Y/Z joint, whose
-/// motion subspace is that unit rotation axis; -1 for every other joint.
-inline int unitRotationAxis(const Joint& joint) {
+/// A rotation about a signed coordinate axis, S = sign e_index (child
+/// coordinates); index -1 when the joint is not such a rotation.
+struct CoordinateRotationAxis {
+  int index;    ///< 0 = x, 1 = y, 2 = z; -1 for every other joint.
+  double sign;  ///< +1 or -1.
+  explicit operator bool() const { return index >= 0; }
+};
+
+/// The signed coordinate axis of RevoluteX/Y/Z joints and of the one-DoF
+/// Revolute and Helical (zero pitch) joints about +-e_k: URDF's axis
+/// "-1 0 0" (ANYmal's right legs) becomes a zero-pitch Helical joint, as in
+/// RBDL, and takes the same fast paths as RevoluteX with the sign applied.
+inline CoordinateRotationAxis unitRotationAxis(const Joint& joint) {
   switch (joint.mJointType) {
     case JointTypeRevoluteX:
-      return 0;
+      return {0, 1.};
     case JointTypeRevoluteY:
-      return 1;
+      return {1, 1.};
     case JointTypeRevoluteZ:
-      return 2;
+      return {2, 1.};
+    case JointTypeRevolute:
+    case JointTypeHelical: {
+      const Math::SpatialVector& axis = joint.mJointAxes[0];
+      if (axis[3] != 0. || axis[4] != 0. || axis[5] != 0.) return {-1, 1.};
+      for (int k = 0; k < 3; ++k) {
+        const int b = k == 2 ? 0 : k + 1, d = b == 2 ? 0 : b + 1;
+        if ((axis[k] == 1. || axis[k] == -1.) && axis[b] == 0. && axis[d] == 0.)
+          return {k, axis[k]};
+      }
+      return {-1, 1.};
+    }
     default:
-      return -1;
+      return {-1, 1.};
   }
 }
 
@@ -122,36 +143,37 @@ void jcalcImpl(const Model& model, DataTpl<T>& data, unsigned int i, const Math:
   const Joint& joint = model.mJoints[i];
   const unsigned int qi = joint.q_index;
   Math::SpatialTransformTpl<T>& XJ = data.X_J[i];
-  switch (joint.mJointType) {
-    case JointTypeRevoluteX:
-    case JointTypeRevoluteY:
-    case JointTypeRevoluteZ: {
-      const int axis = joint.mJointType - JointTypeRevoluteX;
-      using std::cos;
-      using std::sin;
-      const T s = sin(q[qi]), c = cos(q[qi]);
-      // E = R_axis(q) (Featherstone eq. 2.19): identity on `axis`, a plane
-      // rotation on the other two, so X_J X_T needs only 12 products of E.
-      const int b = nextAxis(axis), d = nextAxis(b);
-      XJ.E.setZero();
-      XJ.E(axis, axis) = T(1);
-      XJ.E(b, b) = c;
-      XJ.E(d, d) = c;
-      XJ.E(b, d) = s;
-      XJ.E(d, b) = -s;
-      XJ.r.setZero();
-      if (qdot) {
-        data.v_J[i].setZero();
-        data.v_J[i][axis] = (*qdot)[qi];
-      }
-      const auto& XT = castScalar<T>(model.X_T[i]);
-      Math::SpatialTransformTpl<T>& X = data.X_lambda[i];
-      X.E.row(axis) = XT.E.row(axis);
-      X.E.row(b) = c * XT.E.row(b) + s * XT.E.row(d);
-      X.E.row(d) = c * XT.E.row(d) - s * XT.E.row(b);
-      X.r = XT.r;
-      return;
+  const CoordinateRotationAxis unit_axis = unitRotationAxis(joint);
+  if (unit_axis) {
+    const int axis = unit_axis.index;
+    using std::cos;
+    using std::sin;
+    // A rotation about -e_k by q is one about e_k by -q.
+    const T s = T(unit_axis.sign) * sin(q[qi]), c = cos(q[qi]);
+    // E = R_axis(q) (Featherstone eq. 2.19): identity on `axis`, a plane
+    // rotation on the other two, so X_J X_T needs only 12 products of E.
+    const int b = nextAxis(axis), d = nextAxis(b);
+    XJ.E.setZero();
+    XJ.E(axis, axis) = T(1);
+    XJ.E(b, b) = c;
+    XJ.E(d, d) = c;
+    XJ.E(b, d) = s;
+    XJ.E(d, b) = -s;
+    XJ.r.setZero();
+    if (qdot) {
+      data.v_J[i].setZero();
+      data.v_J[i][axis] = T(unit_axis.sign) * (*qdot)[qi];
+      data.c_J[i].setZero();
     }
+    const auto& XT = castScalar<T>(model.X_T[i]);
+    Math::SpatialTransformTpl<T>& X = data.X_lambda[i];
+    X.E.row(axis) = XT.E.row(axis);
+    X.E.row(b) = c * XT.E.row(b) + s * XT.E.row(d);
+    X.E.row(d) = c * XT.E.row(d) - s * XT.E.row(b);
+    X.r = XT.r;
+    return;
+  }
+  switch (joint.mJointType) {
     case JointTypeRevolute:
     case JointTypePrismatic:
     case JointTypeHelical: {
@@ -281,8 +303,9 @@ namespace Internal {
 /// One body of a velocity-level forward pass (Featherstone Table 5.1, lines
 /// 4-6): the joint calculation, X_base_i = X_lambda_i X_base_lambda, the
 /// velocity v_i = X_lambda_i v_lambda + v_J (body coordinates, rad/s and m/s)
-/// and the bias c_i = c_J + v_i x v_J. For RevoluteX/Y/Z, v_J = e_k qdot_i and
-/// c_J = 0, so v_J adds to one entry and v_i x v_J has four non-zero entries.
+/// and the bias c_i = c_J + v_i x v_J. For a rotation about a signed
+/// coordinate axis (unitRotationAxis), v_J = +-e_k qdot_i and c_J = 0, so v_J
+/// adds to one entry and v_i x v_J has four non-zero entries.
 template <typename T>
 inline void forwardVelocityStep(const Model& model, DataTpl<T>& data, unsigned int i,
                                 const Math::VectorNTpl<T>& q, const Math::VectorNTpl<T>& qdot) {
@@ -291,13 +314,16 @@ inline void forwardVelocityStep(const Model& model, DataTpl<T>& data, unsigned i
   data.X_base[i] = lambda != 0 ? data.X_lambda[i] * data.X_base[lambda] : data.X_lambda[i];
   // AD scalars take the general path: its products keep the derivative
   // vectors of all six entries sized alike (see SpatialTransformTpl::apply).
-  const int axis = std::is_floating_point<T>::value ? unitRotationAxis(model.mJoints[i]) : -1;
-  if (axis < 0) {
+  const CoordinateRotationAxis unit_axis = std::is_floating_point<T>::value
+                                               ? unitRotationAxis(model.mJoints[i])
+                                               : CoordinateRotationAxis{-1, 1.};
+  if (!unit_axis) {
     data.v[i] = data.X_lambda[i].apply(data.v[lambda]) + data.v_J[i];
     data.c[i] = data.c_J[i] + Math::crossmTpl<T>(data.v[i], data.v_J[i]);
     return;
   }
-  const T qd = qdot[model.mJoints[i].q_index];
+  const int axis = unit_axis.index;
+  const T qd = T(unit_axis.sign) * qdot[model.mJoints[i].q_index];  // v_J = qd e_axis
   Math::SpatialVectorTpl<T>& v = data.v[i];
   v = data.X_lambda[i].apply(data.v[lambda]);
   v[axis] += qd;
