@@ -18,40 +18,72 @@ Model derivativeTestModel(unsigned int seed_value) {
   return randomTree(seed_value, options);
 }
 
-TEST(AutoDiff, AbaDerivativesMatchCentralDifferences) {
-  for (unsigned int s = 1; s <= 3; ++s) {
-    const Model model = derivativeTestModel(s);
-    const int n = static_cast<int>(model.qdot_size);
-    std::mt19937 rng(s);
-    const VectorNd q = randomVector(n, rng), qd = randomVector(n, rng),
-                   tau = randomVector(n, rng, 5.0);
-    DataTpl<AD> data(model);
-    VectorAD qdd_ad(n);
-    ForwardDynamics<AD>(model, data, seed(q, 3 * n, 0), seed(qd, 3 * n, n), seed(tau, 3 * n, 2 * n),
-                        qdd_ad);
-    const MatrixNd J = jacobian(qdd_ad, 3 * n);
+/// ABA<AD>'s derivatives with respect to q, qdot and tau against central
+/// differences of the double ABA.
+void expectAbaDerivativesMatchCentralDifferences(const Model& model, unsigned int s) {
+  const int n = static_cast<int>(model.qdot_size);
+  std::mt19937 rng(s);
+  const VectorNd q = randomVector(n, rng), qd = randomVector(n, rng),
+                 tau = randomVector(n, rng, 5.0);
+  DataTpl<AD> data(model);
+  VectorAD qdd_ad(n);
+  ForwardDynamics<AD>(model, data, seed(q, 3 * n, 0), seed(qd, 3 * n, n), seed(tau, 3 * n, 2 * n),
+                      qdd_ad);
+  const MatrixNd J = jacobian(qdd_ad, 3 * n);
 
-    Data data_d(model);
-    auto aba = [&](const VectorNd& x) {
-      VectorNd out(n);
-      ForwardDynamics(model, data_d, VectorNd(x.segment(0, n)), VectorNd(x.segment(n, n)),
-                      VectorNd(x.segment(2 * n, n)), out);
-      return out;
-    };
-    VectorNd x(3 * n);
-    x << q, qd, tau;
-    const VectorNd qdd = aba(x);
-    for (int k = 0; k < n; ++k)
-      EXPECT_NEAR(qdd_ad[k].value(), qdd[k], 1e-12);
-    const double h = 1e-6;
-    for (int k = 0; k < 3 * n; ++k) {
-      VectorNd xp = x, xm = x;
-      xp[k] += h;
-      xm[k] -= h;
-      const VectorNd fd = (aba(xp) - aba(xm)) / (2 * h);
-      EXPECT_TRUE(Near(VectorNd(J.col(k)), fd, 1e-6)) << "seed " << s << " variable " << k;
-    }
+  Data data_d(model);
+  auto aba = [&](const VectorNd& x) {
+    VectorNd out(n);
+    ForwardDynamics(model, data_d, VectorNd(x.segment(0, n)), VectorNd(x.segment(n, n)),
+                    VectorNd(x.segment(2 * n, n)), out);
+    return out;
+  };
+  VectorNd x(3 * n);
+  x << q, qd, tau;
+  const VectorNd qdd = aba(x);
+  for (int k = 0; k < n; ++k)
+    EXPECT_NEAR(qdd_ad[k].value(), qdd[k], 1e-12);
+  const double h = 1e-6;
+  for (int k = 0; k < 3 * n; ++k) {
+    VectorNd xp = x, xm = x;
+    xp[k] += h;
+    xm[k] -= h;
+    const VectorNd fd = (aba(xp) - aba(xm)) / (2 * h);
+    EXPECT_TRUE(Near(VectorNd(J.col(k)), fd, 1e-6)) << "seed " << s << " variable " << k;
   }
+}
+
+TEST(AutoDiff, AbaDerivativesMatchCentralDifferences) {
+  for (unsigned int s = 1; s <= 3; ++s)
+    expectAbaDerivativesMatchCentralDifferences(derivativeTestModel(s), s);
+}
+
+// Joints about -e_k (zero-pitch Helical, as URDF "-1 0 0" loads, and
+// JointTypeRevolute) take the signed-axis fast paths for AD scalars too.
+TEST(AutoDiff, ReversedAxisJointsAbaDerivativesMatchCentralDifferences) {
+  std::mt19937 rng(17);
+  Model model;
+  model.gravity = Vector3d(0.2, -9.81, 0.1);
+  unsigned int parent = 0;
+  const Joint joints[] = {Joint(SpatialVector(0., -1., 0., 0., 0., 0.)),
+                          Joint(JointTypeRevolute, Vector3d(0., 0., -1.)),
+                          Joint(SpatialVector(-1., 0., 0., 0., 0., 0.)), Joint(JointTypeRevoluteY)};
+  for (const Joint& joint : joints)
+    parent = model.AddBody(parent, randomTransform(rng), joint, randomBody(rng));
+  expectAbaDerivativesMatchCentralDifferences(model, 5);
+  // CRBA<AD> values equal the double CRBA (its signed base subspace).
+  const int n = static_cast<int>(model.qdot_size);
+  const VectorNd q = randomVector(n, rng);
+  DataTpl<AD> data(model);
+  Eigen::Matrix<AD, Eigen::Dynamic, Eigen::Dynamic> H_ad =
+      Eigen::Matrix<AD, Eigen::Dynamic, Eigen::Dynamic>::Zero(n, n);
+  CompositeRigidBodyAlgorithm<AD>(model, data, seed(q, n, 0), H_ad);
+  MatrixNd H = MatrixNd::Zero(n, n);
+  Data data_d(model);
+  CompositeRigidBodyAlgorithm(model, data_d, q, H);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c)
+      EXPECT_NEAR(H_ad(r, c).value(), H(r, c), 1e-12) << r << ", " << c;
 }
 
 TEST(AutoDiff, RneaAndCrbaDerivativesAreConsistent) {

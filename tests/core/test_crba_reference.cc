@@ -60,14 +60,15 @@ struct CustomAxisRevolute : public CustomJoint {
 
 enum class AxisJoints { kUnitTypes, kRevoluteType, kCustom };
 
-/// The signed axis of joint k of revoluteTree: x, y, z in turn, every third
-/// one (with `flip`) about -e_x.
+/// The signed axis of joint k of revoluteTree: x, y, z in turn, and with
+/// `flip` every other one reversed (-e_x, -e_z, -e_y, -e_x, -e_z).
 Vector3d treeAxis(int k, bool flip) {
-  return flip && k % 3 == 0 ? Vector3d(-1., 0., 0.) : Vector3d(Vector3d::Unit(k % 3));
+  const Vector3d axis = Vector3d::Unit(k % 3);
+  return flip && k % 2 == 0 ? Vector3d(-axis) : axis;
 }
 
 /// A branched tree of single-axis revolute joints about treeAxis(k, flip):
-/// - kUnitTypes: RevoluteX/Y/Z, and the flipped ones as Joint(SpatialVector)
+/// - kUnitTypes: RevoluteX/Y/Z, and the reversed ones as Joint(SpatialVector)
 ///   (a zero-pitch Helical joint, as the URDF reader makes for "-1 0 0");
 /// - kRevoluteType: JointTypeRevolute about each signed axis;
 /// - kCustom: CustomAxisRevolute, the general code paths.
@@ -157,6 +158,9 @@ TEST(CRBAReference, UnitAxisJointsEqualGeneralAxisJoints) {
       VectorNd tau(n), qdd_fast(n);
       InverseDynamics(fast, q, qd, qdd, tau);
       EXPECT_LE((tau - tau_general).cwiseAbs().maxCoeff(), 1e-12 * tau_scale) << what;
+      // The joint velocity of jcalc, which the fast velocity step does not read.
+      for (unsigned int i = 1; i < fast.mJoints.size(); ++i)
+        EXPECT_TRUE(Near(fast.v_J[i], general.v_J[i], 1e-15)) << what << ", v_J of joint " << i;
       ForwardDynamics(fast, q, qd, tau_general, qdd_fast);
       EXPECT_LE((qdd_fast - qdd_general).cwiseAbs().maxCoeff(), 1e-10 * qdd_scale) << what;
       // The Data forms share the code; check one of them on a fresh Data too.
