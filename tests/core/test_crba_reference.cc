@@ -36,28 +36,6 @@ double maxAbsDifference(const MatrixNd& a, const MatrixNd& b) {
   return (a - b).cwiseAbs().maxCoeff();
 }
 
-/// A revolute joint about `axis` through RBDL's CustomJoint contract: it takes
-/// the general code paths of every algorithm, the reference of the fast paths.
-struct CustomAxisRevolute : public CustomJoint {
-  explicit CustomAxisRevolute(const Vector3d& rotation_axis) : axis(rotation_axis) {
-    mDoFCount = 1;
-    S = MatrixNd::Zero(6, 1);
-    S.block<3, 1>(0, 0) = axis;
-    d_u = MatrixNd::Zero(1, 1);
-  }
-  void jcalc(Model& model, unsigned int joint_id, const VectorNd& q,
-             const VectorNd& qdot) override {
-    const unsigned int qi = model.mJoints[joint_id].q_index;
-    model.X_J[joint_id] = Xrot(q[qi], axis);
-    model.v_J[joint_id] = S * qdot[qi];
-    model.c_J[joint_id].setZero();
-  }
-  void jcalc_X_lambda_S(Model& model, unsigned int joint_id, const VectorNd& q) override {
-    model.X_lambda[joint_id] = Xrot(q[model.mJoints[joint_id].q_index], axis) * model.X_T[joint_id];
-  }
-  Vector3d axis;
-};
-
 enum class AxisJoints { kUnitTypes, kRevoluteType, kCustom };
 
 /// The signed axis of joint k of revoluteTree: x, y, z in turn, and with

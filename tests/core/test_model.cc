@@ -136,31 +136,11 @@ TEST(Model, RuntimeInertiaUpdatesChangeDynamics) {
   EXPECT_NEAR(qdd[0], 1.0, 1e-12);
 }
 
-// A custom joint that re-implements RevoluteZ through RBDL's CustomJoint contract.
-struct CustomRevoluteZ : public CustomJoint {
-  CustomRevoluteZ() {
-    mDoFCount = 1;
-    S = MatrixNd::Zero(6, 1);
-    S(2, 0) = 1.;
-    d_u = MatrixNd::Zero(mDoFCount, 1);
-  }
-  void jcalc(Model& model, unsigned int joint_id, const VectorNd& q,
-             const VectorNd& qdot) override {
-    const double angle = q[model.mJoints[joint_id].q_index];
-    model.X_J[joint_id] = Xrotz(angle);
-    model.v_J[joint_id] = S * qdot[model.mJoints[joint_id].q_index];
-    model.c_J[joint_id].setZero();
-  }
-  void jcalc_X_lambda_S(Model& model, unsigned int joint_id, const VectorNd& q) override {
-    model.X_lambda[joint_id] = Xrotz(q[model.mJoints[joint_id].q_index]) * model.X_T[joint_id];
-  }
-};
-
 TEST(Model, CustomJointEqualsBuiltInJoint) {
   std::mt19937 rng(13);
   const Body b1 = randomBody(rng), b2 = randomBody(rng);
   const SpatialTransform X1 = randomTransform(rng), X2 = randomTransform(rng);
-  CustomRevoluteZ custom;
+  CustomAxisRevolute custom(Vector3d::UnitZ());
   Model with_custom, native;
   const unsigned int c1 = with_custom.AddBodyCustomJoint(0, X1, &custom, b1, "c");
   with_custom.AddBody(c1, X2, Joint(JointTypeEulerZYX), b2, "d");

@@ -86,6 +86,11 @@ inline void eulerAxes(JointType type, int axes[3]) {
   }
 }
 
+/// The axis after `axis` in the cyclic order x, y, z (no division, unlike % 3).
+inline int nextAxis(int axis) {
+  return axis == 2 ? 0 : axis + 1;
+}
+
 /// A rotation about a signed coordinate axis, S = sign e_index (child
 /// coordinates); index -1 when the joint is not such a rotation.
 struct CoordinateRotationAxis {
@@ -96,7 +101,7 @@ struct CoordinateRotationAxis {
 
 /// The signed coordinate axis of RevoluteX/Y/Z joints and of the one-DoF
 /// Revolute and Helical (zero pitch) joints about +-e_k: URDF's axis
-/// "-1 0 0" (ANYmal's right legs) becomes a zero-pitch Helical joint, as in
+/// "-1 0 0" (six of ANYmal C's twelve joints) becomes a zero-pitch Helical joint, as in
 /// RBDL, and takes the same fast paths as RevoluteX with the sign applied.
 inline CoordinateRotationAxis unitRotationAxis(const Joint& joint) {
   switch (joint.mJointType) {
@@ -111,7 +116,7 @@ inline CoordinateRotationAxis unitRotationAxis(const Joint& joint) {
       const Math::SpatialVector& axis = joint.mJointAxes[0];
       if (axis[3] != 0. || axis[4] != 0. || axis[5] != 0.) return {-1, 1.};
       for (int k = 0; k < 3; ++k) {
-        const int b = k == 2 ? 0 : k + 1, d = b == 2 ? 0 : b + 1;
+        const int b = nextAxis(k), d = nextAxis(b);
         if ((axis[k] == 1. || axis[k] == -1.) && axis[b] == 0. && axis[d] == 0.)
           return {k, axis[k]};
       }
@@ -120,11 +125,6 @@ inline CoordinateRotationAxis unitRotationAxis(const Joint& joint) {
     default:
       return {-1, 1.};
   }
-}
-
-/// The axis after `axis` in the cyclic order x, y, z (no division, unlike % 3).
-inline int nextAxis(int axis) {
-  return axis == 2 ? 0 : axis + 1;
 }
 
 template <typename T>
