@@ -28,11 +28,12 @@
 // The pair loops touch only DoFs on one path and cost 12 multiply-adds each.
 #include "rbdl/Derivatives.h"
 
-#include <Eigen/Cholesky>
+#include <algorithm>
 #include <string>
 
 #include "rbdl/Dynamics.h"
 #include "rbdl/rbdl_errors.h"
+#include "rbdl/rbdl_mathutils.h"
 #include "rbdl/tpl/DynamicsTpl.h"
 
 namespace RigidBodyDynamics {
@@ -200,6 +201,66 @@ void assembleDerivatives(const Model& model, Data& data, MatrixNd& dtau_dq, Matr
   }
 }
 
+/// H^-1 (dense, symmetric) from L^T of Internal::factorizeLTLTransposed.
+/// Z = L^-1 L^-T satisfies L Z = L^-T, which is upper triangular with the
+/// diagonal 1/L_jj; row j of that identity, below and on the diagonal, gives
+///   Z_ji = -(1/L_jj) sum_m L_jm Z_mi  (i < j),
+///   Z_jj = (1/L_jj) (1/L_jj - sum_m L_jm Z_mj),
+/// with m over the ancestors of j, the only nonzeros of row j of L
+/// (Featherstone section 6.5). Rows in increasing order need only finished
+/// ones: O(n^2 d) for ancestor depth d, against O(n^3) for a dense inverse.
+void inverseFromFactor(const Model& model, const MatrixNd& L_T, const std::vector<int>& chain_start,
+                       MatrixNd& Z) {
+  const int n = static_cast<int>(model.qdot_size);
+  double* const z = Z.data();
+  for (int j = 0; j < n; ++j) {
+    double* const z_j = z + static_cast<ptrdiff_t>(j) * n;                 // Z_ji = Z_ij, i < j
+    const double* const L_j = L_T.data() + static_cast<ptrdiff_t>(j) * n;  // L_jm
+    const int parent = Internal::parentDoF(model.lambda_q, j);
+    std::fill(z_j, z_j + j, 0.);
+    Internal::forEachRunToRoot(model.lambda_q, chain_start, parent, [&](int first, int last) {
+      for (int m = first; m <= last; ++m) {
+        const double* const z_m = z + static_cast<ptrdiff_t>(m) * n;
+        const double L_jm = L_j[m];
+        for (int i = 0; i < j; ++i)
+          z_j[i] -= L_jm * z_m[i];
+      }
+    });
+    const double inverse_pivot = 1. / L_j[j];
+    for (int i = 0; i < j; ++i) {
+      z_j[i] *= inverse_pivot;
+      z[j + static_cast<ptrdiff_t>(i) * n] = z_j[i];
+    }
+    double ancestor_sum = 0.;
+    Internal::forEachRunToRoot(model.lambda_q, chain_start, parent, [&](int first, int last) {
+      for (int m = first; m <= last; ++m)
+        ancestor_sum += L_j[m] * z_j[m];
+    });
+    z_j[j] = inverse_pivot * (inverse_pivot - ancestor_sum);
+  }
+}
+
+/// P = -H^-1 D for an RNEA derivative D, column by column over D's nonzeros:
+/// D_ij vanishes unless the bodies of DoFs i and j lie on one path to the
+/// root (a third of the entries on a quadruped), and the columns of a
+/// floating base's translation vanish without external forces.
+void multiplyByNegatedInverse(const MatrixNd& H_inverse, const MatrixNd& D, MatrixNd& P) {
+  const Eigen::Index n = D.rows();
+  resizeIfNeeded(P, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double* const p_j = P.data() + j * n;
+    const double* const d_j = D.data() + j * n;
+    std::fill(p_j, p_j + n, 0.);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double D_ij = d_j[i];
+      if (D_ij == 0.) continue;
+      const double* const h_i = H_inverse.data() + i * n;
+      for (Eigen::Index r = 0; r < n; ++r)
+        p_j[r] -= D_ij * h_i[r];
+    }
+  }
+}
+
 void checkInputs(const char* fn, const Model& model, const VectorNd& Q, const VectorNd& QDot,
                  const VectorNd& third, const char* third_name,
                  const std::vector<SpatialVector>* f_ext) {
@@ -210,15 +271,18 @@ void checkInputs(const char* fn, const Model& model, const VectorNd& Q, const Ve
   checkSupportedJoints(fn, model);
 }
 
+/// kinematics_current: data holds the transforms, velocities and c of a
+/// forward pass at Q and QDot (ForwardDynamicsDerivatives' NonlinearEffects).
 void inverseDynamicsDerivatives(const Model& model, Data& data, const VectorNd& Q,
                                 const VectorNd& QDot, const VectorNd& QDDot, MatrixNd& dtau_dq,
-                                MatrixNd& dtau_dqdot, const std::vector<SpatialVector>* f_ext) {
+                                MatrixNd& dtau_dqdot, const std::vector<SpatialVector>* f_ext,
+                                bool kinematics_current) {
   const Eigen::Index n = model.qdot_size;
   resizeIfNeeded(dtau_dq, n);
   resizeIfNeeded(dtau_dqdot, n);
   dtau_dq.setZero();
   dtau_dqdot.setZero();
-  Internal::rneaForwardPass<double>(model, data, Q, QDot, &QDDot, f_ext);
+  Internal::rneaForwardPass<double>(model, data, Q, QDot, &QDDot, f_ext, !kinematics_current);
   data.derivative_work.a[0] = data.a[0];  // -gravity, the same in every frame of the base
   for (unsigned int i = 1; i < model.mBodies.size(); ++i) {
     const SpatialTransform to_world = data.X_base[i].inverse();
@@ -234,7 +298,7 @@ void InverseDynamicsDerivatives(const Model& model, Data& data, const VectorNd& 
                                 const VectorNd& QDot, const VectorNd& QDDot, MatrixNd& dtau_dq,
                                 MatrixNd& dtau_dqdot, const std::vector<SpatialVector>* f_ext) {
   checkInputs("InverseDynamicsDerivatives", model, Q, QDot, QDDot, "QDDot", f_ext);
-  inverseDynamicsDerivatives(model, data, Q, QDot, QDDot, dtau_dq, dtau_dqdot, f_ext);
+  inverseDynamicsDerivatives(model, data, Q, QDot, QDDot, dtau_dq, dtau_dqdot, f_ext, false);
 }
 
 void InverseDynamicsDerivatives(Model& model, const VectorNd& Q, const VectorNd& QDot,
@@ -254,25 +318,20 @@ void ForwardDynamicsDerivatives(const Model& model, Data& data, const VectorNd& 
   resizeIfNeeded(dqddot_dtau, n);
   // H qddot = tau - C(q, qdot) (Featherstone eq. 6.1), solved with the H^-1 the
   // derivatives need anyway: CRBA and C cost less than a separate ABA.
-  MatrixNd& H = data.derivative_work.H;
-  NonlinearEffects<double>(model, data, Q, QDot, QDDot, f_ext);
-  QDDot = Tau - QDDot;
+  Data::DerivativeWork& w = data.derivative_work;
+  MatrixNd& H = w.H;
+  NonlinearEffects<double>(model, data, Q, QDot, w.rhs, f_ext);
+  w.rhs = Tau - w.rhs;
   H.setZero();
   CompositeRigidBodyAlgorithm<double>(model, data, Q, H, false);
-  Eigen::LLT<Eigen::Ref<MatrixNd> > llt(H);  // factorises H in place, no allocation
-  if (llt.info() != Eigen::Success)
-    throw Errors::RBDLError(
-        "ForwardDynamicsDerivatives: the joint-space inertia H is not positive definite (a "
-        "mass-less subtree?)");
-  llt.solveInPlace(QDDot);
-  dqddot_dtau.setIdentity();
-  llt.solveInPlace(dqddot_dtau);  // H^-1
+  Internal::dofChainStarts(model, w.chain_start);
+  Internal::factorizeLTLTransposed("ForwardDynamicsDerivatives", model, H, w.chain_start);
+  inverseFromFactor(model, H, w.chain_start, dqddot_dtau);
+  QDDot.noalias() = dqddot_dtau * w.rhs;
   // d qddot = H^-1 (d tau - dRNEA|qddot).
-  inverseDynamicsDerivatives(model, data, Q, QDot, QDDot, dqddot_dq, dqddot_dqdot, f_ext);
-  H = dqddot_dq;
-  dqddot_dq.noalias() = -dqddot_dtau * H;
-  H = dqddot_dqdot;
-  dqddot_dqdot.noalias() = -dqddot_dtau * H;
+  inverseDynamicsDerivatives(model, data, Q, QDot, QDDot, H, w.dtau_dqdot, f_ext, true);
+  multiplyByNegatedInverse(dqddot_dtau, H, dqddot_dq);
+  multiplyByNegatedInverse(dqddot_dtau, w.dtau_dqdot, dqddot_dqdot);
 }
 
 void ForwardDynamicsDerivatives(Model& model, const VectorNd& Q, const VectorNd& QDot,

@@ -3,6 +3,7 @@
 
 #include <iostream>
 #include <limits>
+#include <sstream>
 
 #include "rbdl/Model.h"
 #include "rbdl/rbdl_errors.h"
@@ -131,27 +132,86 @@ void checkVector(const char* function, const Model& model, const VectorNd& x) {
 }
 }  // namespace
 
-// Featherstone Table 6.3 with the 1-based expanded parent array lambda_q.
-void SparseFactorizeLTL(const Model& model, MatrixNd& H) {
-  checkSquare("SparseFactorizeLTL", model, H);
-  const unsigned int n = model.qdot_size;
-  for (unsigned int i = 0; i < n; ++i)
-    for (unsigned int j = i + 1; j < n; ++j)
-      H(i, j) = 0.;
-  for (unsigned int k = n; k > 0; --k) {
-    if (!(H(k - 1, k - 1) > 0.)) {
+}  // namespace Math
+
+namespace Internal {
+
+using Math::MatrixNd;
+
+namespace {
+/// ", DoF k of body i ('name')" for the body whose joint moves DoF k.
+std::string describeDoF(const Model& model, int k) {
+  for (unsigned int i = 1; i < model.mJoints.size(); ++i) {
+    const Joint& joint = model.mJoints[i];
+    if (joint.mDoFCount == 0 || k < static_cast<int>(joint.q_index) ||
+        k >= static_cast<int>(joint.q_index + joint.mDoFCount))
+      continue;
+    const std::string name = model.GetBodyName(i);
+    return ", the DoF of body " + std::to_string(i) + (name.empty() ? "" : " ('" + name + "')");
+  }
+  return std::string();
+}
+}  // namespace
+
+void dofChainStarts(const Model& model, std::vector<int>& chain_start) {
+  const int n = static_cast<int>(model.qdot_size);
+  chain_start.resize(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k)
+    chain_start[k] = k > 0 && parentDoF(model.lambda_q, k) == k - 1 ? chain_start[k - 1] : k;
+}
+
+// Featherstone Table 6.3 with k's row of L in column k: for each ancestor i
+// of k, H_ij -= L_ki L_kj over the ancestors j of i. The update runs over all
+// j <= i, where L_kj is zero off k's ancestors, so it is one contiguous loop.
+void factorizeLTLTransposed(const char* function, const Model& model, MatrixNd& H,
+                            const std::vector<int>& chain_start) {
+  const int n = static_cast<int>(model.qdot_size);
+  double* const L_T = H.data();
+  for (int k = n - 1; k >= 0; --k) {
+    double* const row_k = L_T + static_cast<ptrdiff_t>(k) * n;
+    if (!(row_k[k] > 0.)) {
       std::ostringstream msg;
-      msg << "SparseFactorizeLTL: H is not positive definite (pivot " << k - 1 << " is "
-          << H(k - 1, k - 1) << ")";
+      msg << function << ": H is not positive definite: pivot " << k << " is " << row_k[k]
+          << describeDoF(model, k) << " (a mass-less subtree?)";
       throw Errors::RBDLInvalidParameterError(msg.str());
     }
-    H(k - 1, k - 1) = std::sqrt(H(k - 1, k - 1));
-    for (unsigned int i = model.lambda_q[k]; i != 0; i = model.lambda_q[i])
-      H(k - 1, i - 1) /= H(k - 1, k - 1);
-    for (unsigned int i = model.lambda_q[k]; i != 0; i = model.lambda_q[i])
-      for (unsigned int j = i; j != 0; j = model.lambda_q[j])
-        H(i - 1, j - 1) -= H(k - 1, i - 1) * H(k - 1, j - 1);
+    row_k[k] = std::sqrt(row_k[k]);
+    const double inverse_pivot = 1. / row_k[k];
+    for (int j = 0; j < k; ++j)
+      row_k[j] *= inverse_pivot;
+    forEachRunToRoot(model.lambda_q, chain_start, parentDoF(model.lambda_q, k),
+                     [&](int first, int last) {
+                       for (int i = last; i >= first; --i) {
+                         double* const row_i = L_T + static_cast<ptrdiff_t>(i) * n;
+                         const double L_ki = row_k[i];
+                         for (int j = 0; j <= i; ++j)
+                           row_i[j] -= L_ki * row_k[j];
+                       }
+                     });
   }
+}
+
+}  // namespace Internal
+
+namespace Math {
+
+// Featherstone Table 6.3 on the ancestor entries of H's lower triangle, the
+// only ones RBDL reads, through the transposed-storage factorisation.
+void SparseFactorizeLTL(const Model& model, MatrixNd& H) {
+  checkSquare("SparseFactorizeLTL", model, H);
+  const int n = static_cast<int>(model.qdot_size);
+  std::vector<int> chain_start;
+  Internal::dofChainStarts(model, chain_start);
+  H.triangularView<Eigen::StrictlyUpper>().setZero();
+  for (int k = 0; k < n; ++k)
+    for (int i = Internal::parentDoF(model.lambda_q, k); i >= 0;
+         i = Internal::parentDoF(model.lambda_q, i))
+      H(i, k) = H(k, i);
+  H.triangularView<Eigen::StrictlyLower>().setZero();
+  Internal::factorizeLTLTransposed("SparseFactorizeLTL", model, H, chain_start);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < k; ++j)
+      H(k, j) = H(j, k), H(j, k) = 0.;
 }
 
 void SparseMultiplyHx(Model&, MatrixNd&) {

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <new>
 
+#include <rbdl/Derivatives.h>
+
 #include "test_helpers.h"
 
 #ifdef RBDL_BUILD_ADDON_MUSCLE
@@ -49,6 +51,28 @@ long countAllocations(F&& f) {
   f();
   counting = false;
   return allocations;
+}
+
+TEST(Allocations, AnalyticDerivativesDoNotAllocate) {
+  TreeOptions options;
+  options.floating_base = true;
+  options.bodies = 10;
+  options.kinds = {JointKind::RevoluteX, JointKind::Revolute,  JointKind::Prismatic,
+                   JointKind::Spherical, JointKind::Emulated3, JointKind::Fixed};
+  const Model model = randomTree(29, options);
+  const unsigned int n = model.qdot_size;
+  std::mt19937 rng(2);
+  const VectorNd q = randomQ(model, rng), qd = randomVector(n, rng), tau = randomVector(n, rng);
+  std::vector<SpatialVector> f_ext(model.mBodies.size(), SpatialVector(1., 2., 3., 4., 5., 6.));
+  VectorNd qdd(n);
+  MatrixNd d_dq = MatrixNd::Zero(n, n), d_dqd = d_dq, d_dtau = d_dq;
+  Data data(model);
+  EXPECT_EQ(0, countAllocations([&] {
+              InverseDynamicsDerivatives(model, data, q, qd, tau, d_dq, d_dqd, &f_ext);
+            }));
+  EXPECT_EQ(0, countAllocations([&] {
+              ForwardDynamicsDerivatives(model, data, q, qd, tau, qdd, d_dq, d_dqd, d_dtau, &f_ext);
+            }));
 }
 
 TEST(Allocations, AlgorithmsDoNotAllocate) {

@@ -77,23 +77,31 @@ TEST(Derivatives, ForwardDynamicsMatchesAutomaticDifferentiation) {
     const Model& model = named.second;
     const int n = static_cast<int>(model.qdot_size);
     std::mt19937 rng(11);
-    const VectorNd q = randomQ(model, rng), qd = randomVector(n, rng, 2.),
-                   tau = randomVector(n, rng, 5.);
-    DataTpl<AD> data_ad(model);
-    VectorAD qdd_ad(n);
-    ForwardDynamics<AD>(model, data_ad, seed(q, 3 * n, 0), seed(qd, 3 * n, n),
-                        seed(tau, 3 * n, 2 * n), qdd_ad);
-    const MatrixNd J = jacobian(qdd_ad, 3 * n);
+    for (bool with_forces : {false, true}) {
+      const VectorNd q = randomQ(model, rng), qd = randomVector(n, rng, 2.),
+                     tau = randomVector(n, rng, 5.);
+      const std::vector<SpatialVector> f_ext = randomForces(model, rng);
+      std::vector<SpatialVectorTpl<AD> > f_ext_ad;
+      for (const SpatialVector& f : f_ext)
+        f_ext_ad.push_back(SpatialVectorTpl<AD>(constant(f, 3 * n)));
+      DataTpl<AD> data_ad(model);
+      VectorAD qdd_ad(n);
+      ForwardDynamics<AD>(model, data_ad, seed(q, 3 * n, 0), seed(qd, 3 * n, n),
+                          seed(tau, 3 * n, 2 * n), qdd_ad, with_forces ? &f_ext_ad : nullptr);
+      const MatrixNd J = jacobian(qdd_ad, 3 * n);
 
-    Data data(model);
-    VectorNd qdd;
-    MatrixNd dq, dqd, dtau;
-    ForwardDynamicsDerivatives(model, data, q, qd, tau, qdd, dq, dqd, dtau);
-    for (int k = 0; k < n; ++k)
-      EXPECT_NEAR(qdd[k], qdd_ad[k].value(), 1e-10 * (1. + std::fabs(qdd[k])));
-    EXPECT_LT(relativeError(dq, J.leftCols(n)), 1e-9) << named.first << " d/dq";
-    EXPECT_LT(relativeError(dqd, J.middleCols(n, n)), 1e-9) << named.first << " d/dqdot";
-    EXPECT_LT(relativeError(dtau, J.rightCols(n)), 1e-9) << named.first << " d/dtau";
+      Data data(model);
+      VectorNd qdd;
+      MatrixNd dq, dqd, dtau;
+      ForwardDynamicsDerivatives(model, data, q, qd, tau, qdd, dq, dqd, dtau,
+                                 with_forces ? &f_ext : nullptr);
+      for (int k = 0; k < n; ++k)
+        EXPECT_NEAR(qdd[k], qdd_ad[k].value(), 1e-10 * (1. + std::fabs(qdd[k])));
+      EXPECT_LT(relativeError(dq, J.leftCols(n)), 1e-9) << named.first << " d/dq";
+      EXPECT_LT(relativeError(dqd, J.middleCols(n, n)), 1e-9) << named.first << " d/dqdot";
+      EXPECT_LT(relativeError(dtau, J.rightCols(n)), 1e-9) << named.first << " d/dtau";
+      EXPECT_LT(relativeError(dtau, MatrixNd(dtau.transpose())), 1e-15) << named.first;
+    }
   }
 }
 
@@ -405,6 +413,15 @@ TEST(Derivatives, BadInputNamesTheProblem) {
   const VectorNd z1 = VectorNd::Zero(1);
   EXPECT_ERROR(InverseDynamicsDerivatives(helical, z1, z1, z1, dq, dqd),
                Errors::RBDLMissingImplementationError, "'screw'", "Helical");
+  // A mass-less leaf behind a revolute joint: H has a zero pivot.
+  Model massless;
+  massless.AddBody(0, SpatialTransform(), Joint(JointTypeRevoluteZ),
+                   Body(1., Vector3d(0.1, 0., 0.), Vector3d(0.1, 0.1, 0.1)), "link");
+  massless.AddBody(1, Xtrans(Vector3d(0.2, 0., 0.)), Joint(JointTypeRevoluteY),
+                   Body(0., Vector3d::Zero(), Vector3d::Zero()), "ghost");
+  const VectorNd z2b = VectorNd::Zero(2);
+  EXPECT_ERROR(ForwardDynamicsDerivatives(massless, z2b, z2b, z2b, qdd, dq, dqd, dtau),
+               Errors::RBDLInvalidParameterError, "not positive definite", "'ghost'");
 }
 
 }  // namespace

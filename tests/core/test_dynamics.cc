@@ -325,6 +325,17 @@ TEST(SparseLTL, FactorisationReproducesMassMatrix) {
   VectorNd y = x;
   SparseMultiplyHx(model, L, y);
   EXPECT_TRUE(Near(b, y, 1e-10));
+  // Only the ancestor entries of the lower triangle are read, as in RBDL.
+  MatrixNd noisy = H;
+  for (unsigned int k = 1; k <= model.qdot_size; ++k) {
+    std::vector<bool> ancestor(model.qdot_size + 1, false);
+    for (unsigned int i = k; i != 0; i = model.lambda_q[i])
+      ancestor[i] = true;
+    for (unsigned int j = 1; j <= model.qdot_size; ++j)
+      if (j > k || !ancestor[j]) noisy(k - 1, j - 1) = 7.;
+  }
+  SparseFactorizeLTL(model, noisy);
+  EXPECT_LT((noisy - L).norm(), 1e-14 * L.norm());
 }
 
 }  // namespace

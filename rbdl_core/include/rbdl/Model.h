@@ -127,8 +127,15 @@ struct DataTpl {
     Eigen::Matrix<T, 6, Eigen::Dynamic> zeta;     ///< per DoF: S x* F - Mc w + Ic c
     Eigen::Matrix<T, 6, Eigen::Dynamic> gamma;    ///< per DoF: Mc S + Ic psi
     Eigen::Matrix<T, 6, Eigen::Dynamic> epsilon;  ///< per DoF: -S x* F_ext
-    /// Joint-space inertia, then its Cholesky factor (forward-dynamics derivatives).
+    /// Joint-space inertia, then L^T of its factorisation H = L^T L, then the
+    /// RNEA derivative with respect to q (forward-dynamics derivatives).
     Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> H;
+    /// The RNEA derivative with respect to qdot (forward-dynamics derivatives).
+    Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> dtau_dqdot;
+    /// Per DoF: tau - C(q, qdot), the right-hand side of H qddot.
+    Eigen::Matrix<T, Eigen::Dynamic, 1> rhs;
+    /// Per DoF: first DoF of its unbranched run (Internal::dofChainStarts).
+    std::vector<int> chain_start;
   };
   DerivativeWork derivative_work;  ///< Work arrays of the analytic derivatives.
 };

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "rbdl/rbdl_math.h"
 
@@ -166,6 +167,42 @@ RBDL_DLLAPI void SparseSolveLx(const Model& model, const Math::MatrixNd& L, Math
 RBDL_DLLAPI void SparseSolveLTx(const Model& model, const Math::MatrixNd& L, Math::VectorNd& x);
 
 }  // namespace Math
+
+namespace Internal {
+
+/// The parent DoF of DoF k (both 0-based) in the 1-based expanded parent array
+/// lambda_q of Featherstone section 6.5; -1 for a DoF without a parent.
+inline int parentDoF(const std::vector<unsigned int>& lambda_q, int k) {
+  return static_cast<int>(lambda_q[static_cast<size_t>(k) + 1]) - 1;
+}
+
+/// Sets chain_start[k] (0-based DoFs) to the first DoF of the longest run
+/// first, first + 1, ..., k in which each DoF is the parent of the next: the
+/// ancestors of a DoF are a few such runs, walked by forEachRunToRoot.
+RBDL_DLLAPI void dofChainStarts(const Model& model, std::vector<int>& chain_start);
+
+/// Calls visit(first, last) for the runs [first, last] of DoFs on the path
+/// from DoF `from` to the root, `from`'s run first; from = -1 visits none.
+template <typename Visit>
+inline void forEachRunToRoot(const std::vector<unsigned int>& lambda_q,
+                             const std::vector<int>& chain_start, int from, Visit&& visit) {
+  for (int last = from; last >= 0; last = parentDoF(lambda_q, chain_start[last]))
+    visit(chain_start[last], last);
+}
+
+/// The factorisation H = L^T L of SparseFactorizeLTL (Featherstone Table 6.3)
+/// in transposed storage, where each update is a contiguous column operation:
+/// reads the upper triangle of the symmetric positive-definite H (qdot_size
+/// square) and overwrites it with L^T, column k holding row k of L. Entries of
+/// the upper triangle between DoFs that are not ancestor and descendant must
+/// be zero, as CompositeRigidBodyAlgorithm leaves them in a zeroed H; the
+/// strict lower triangle is not used. Throws RBDLInvalidParameterError,
+/// prefixed with `function`, naming the first pivot that is not positive.
+RBDL_DLLAPI void factorizeLTLTransposed(const char* function, const Model& model, Math::MatrixNd& H,
+                                        const std::vector<int>& chain_start);
+
+}  // namespace Internal
+
 }  // namespace RigidBodyDynamics
 
 #endif

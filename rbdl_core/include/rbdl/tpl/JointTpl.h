@@ -49,6 +49,9 @@ void DataTpl<T>::resize(const Model& model) {
                         &derivative_work.zeta, &derivative_work.gamma, &derivative_work.epsilon})
     columns->setZero(6, model.qdot_size);
   derivative_work.H.setZero(model.qdot_size, model.qdot_size);
+  derivative_work.dtau_dqdot.setZero(model.qdot_size, model.qdot_size);
+  derivative_work.rhs.setZero(model.qdot_size);
+  derivative_work.chain_start.assign(model.qdot_size, 0);
   for (size_t i = 1; i < n; ++i) {
     const Joint& joint = model.mJoints[i];
     if (joint.mJointType == JointTypeCustom) continue;
