@@ -282,7 +282,10 @@ void inverseDynamicsDerivatives(const Model& model, Data& data, const VectorNd& 
   resizeIfNeeded(dtau_dqdot, n);
   dtau_dq.setZero();
   dtau_dqdot.setZero();
-  Internal::rneaForwardPass<double>(model, data, Q, QDot, &QDDot, f_ext, !kinematics_current);
+  if (kinematics_current)
+    Internal::rneaForwardPass<double, false>(model, data, Q, QDot, &QDDot, f_ext);
+  else
+    Internal::rneaForwardPass<double>(model, data, Q, QDot, &QDDot, f_ext);
   data.derivative_work.a[0] = data.a[0];  // -gravity, the same in every frame of the base
   for (unsigned int i = 1; i < model.mBodies.size(); ++i) {
     const SpatialTransform to_world = data.X_base[i].inverse();

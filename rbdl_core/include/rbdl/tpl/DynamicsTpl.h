@@ -36,19 +36,18 @@ inline Math::SpatialVectorTpl<T> rootAccelerationFromGravity(const Model& model)
 }
 
 /// Forward pass shared by RNEA and NonlinearEffects: v, a, body forces f
-/// (Featherstone Table 5.1). With update_velocities false it reuses the
+/// (Featherstone Table 5.1). With UpdateVelocities false it reuses the
 /// transforms, velocities and c of the last pass at the same Q and QDot and
 /// recomputes only a and f, for new accelerations QDDot.
-template <typename T>
+template <typename T, bool UpdateVelocities = true>
 void rneaForwardPass(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                      const Math::VectorNTpl<T>& QDot, const Math::VectorNTpl<T>* QDDot,
-                     const std::vector<Math::SpatialVectorTpl<T> >* f_ext,
-                     bool update_velocities = true) {
+                     const std::vector<Math::SpatialVectorTpl<T> >* f_ext) {
   data.v[0].setZero();
   data.a[0] = rootAccelerationFromGravity<T>(model);
   const unsigned int n = static_cast<unsigned int>(model.mBodies.size());
   for (unsigned int i = 1; i < n; ++i) {
-    if (update_velocities) forwardVelocityStep(model, data, i, Q, QDot);
+    if constexpr (UpdateVelocities) forwardVelocityStep(model, data, i, Q, QDot);
     data.a[i] = data.X_lambda[i].apply(data.a[model.lambda[i]]) + data.c[i];
     const CoordinateRotationAxis axis = unitRotationAxis(model.mJoints[i]);
     if (QDDot && axis) {
