@@ -375,6 +375,60 @@ TEST(Derivatives, ConstraintTermsBadInputNamesTheProblem) {
                Errors::RBDLInvalidParameterError, "Bind");
 }
 
+// The sparse H^-1 and the reuse of NonlinearEffects' kinematics on floating
+// bases with spherical joints and external forces: QDDot against ABA,
+// dqdd/dtau against a dense inverse of the CRBA's H, a reused Data against a
+// fresh one, and QDDot sharing storage with Tau.
+TEST(Derivatives, ForwardDynamicsAgreesWithAbaAndDenseInverse) {
+  TreeOptions options;
+  options.bodies = 8;
+  options.floating_base = true;
+  options.kinds = {JointKind::Spherical, JointKind::Revolute,  JointKind::Prismatic,
+                   JointKind::RevoluteZ, JointKind::Emulated3, JointKind::Fixed};
+  for (unsigned int s = 1; s <= 3; ++s) {
+    const Model model = randomTree(700 + s, options);
+    const int n = static_cast<int>(model.qdot_size);
+    std::mt19937 rng(s);
+    const VectorNd q = randomQ(model, rng), qd = randomVector(n, rng, 2.),
+                   tau = randomVector(n, rng, 5.);
+    const std::vector<SpatialVector> f_ext = randomForces(model, rng);
+    Data reused(model);
+    VectorNd qdd, qdd_aba(n);
+    MatrixNd dq, dqd, dtau;
+    // First at another state, so that the reused Data holds stale kinematics.
+    ForwardDynamicsDerivatives(model, reused, randomQ(model, rng), VectorNd(-qd), tau, qdd, dq, dqd,
+                               dtau);
+    ForwardDynamicsDerivatives(model, reused, q, qd, tau, qdd, dq, dqd, dtau, &f_ext);
+    Data fresh(model);
+    ForwardDynamics(model, fresh, q, qd, tau, qdd_aba, &f_ext);
+    EXPECT_LT(relativeError(qdd, qdd_aba), 1e-12) << "seed " << s;
+    MatrixNd H = MatrixNd::Zero(n, n);
+    CompositeRigidBodyAlgorithm(model, fresh, q, H);
+    EXPECT_LT(relativeError(dtau, MatrixNd(H.inverse())), 1e-12) << "seed " << s;
+    VectorNd qdd_f;
+    MatrixNd dq_f, dqd_f, dtau_f;
+    ForwardDynamicsDerivatives(model, fresh, q, qd, tau, qdd_f, dq_f, dqd_f, dtau_f, &f_ext);
+    EXPECT_LT(relativeError(dq, dq_f), 1e-15) << "seed " << s;
+    EXPECT_LT(relativeError(dqd, dqd_f), 1e-15) << "seed " << s;
+    VectorNd shared = tau;
+    ForwardDynamicsDerivatives(model, fresh, q, qd, shared, shared, dq_f, dqd_f, dtau_f, &f_ext);
+    EXPECT_LT(relativeError(shared, qdd), 1e-15) << "seed " << s;
+  }
+  Model one;
+  one.AddBody(0, SpatialTransform(), Joint(JointTypeRevoluteY),
+              Body(2., Vector3d(0.3, 0., 0.), Vector3d(0.1, 0.2, 0.3)), "pendulum");
+  const VectorNd q1 = VectorNd::Constant(1, 0.4), qd1 = VectorNd::Constant(1, -0.7),
+                 tau1 = VectorNd::Constant(1, 1.5);
+  VectorNd qdd1, qdd1_aba(1);
+  MatrixNd dq1, dqd1, dtau1;
+  Data data1(one);
+  ForwardDynamicsDerivatives(one, data1, q1, qd1, tau1, qdd1, dq1, dqd1, dtau1);
+  ForwardDynamics(one, data1, q1, qd1, tau1, qdd1_aba);
+  EXPECT_NEAR(qdd1[0], qdd1_aba[0], 1e-12);
+  const double inertia = 0.2 + 2. * 0.3 * 0.3;  // I_yy about the joint axis
+  EXPECT_NEAR(dtau1(0, 0), 1. / inertia, 1e-12);
+}
+
 TEST(Derivatives, RbdlFormEqualsDataForm) {
   Model model = coordinateModels().front().second;
   const int n = static_cast<int>(model.qdot_size);

@@ -336,6 +336,10 @@ TEST(SparseLTL, FactorisationReproducesMassMatrix) {
   }
   SparseFactorizeLTL(model, noisy);
   EXPECT_LT((noisy - L).norm(), 1e-14 * L.norm());
+  MatrixNd singular = H;
+  singular(2, 2) = -1.;
+  EXPECT_ERROR(SparseFactorizeLTL(model, singular), Errors::RBDLInvalidParameterError,
+               "SparseFactorizeLTL", "not positive definite");
 }
 
 }  // namespace

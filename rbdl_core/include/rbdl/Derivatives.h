@@ -48,8 +48,10 @@ RBDL_DLLAPI void InverseDynamicsDerivatives(
 /// Forward dynamics QDDot = H^-1 (Tau - C + J^T f_ext) and its derivatives with
 /// respect to Q, QDot and Tau (each qdot_size x qdot_size): from the KKT of
 /// RNEA, dqddot/dx = -H^-1 dtau/dx at the solved QDDot, and dqddot/dtau = H^-1.
-/// QDDot is written too. Same frames, units, sizes and errors as
-/// InverseDynamicsDerivatives.
+/// QDDot is written too (it may share storage with Tau). Same frames, units,
+/// sizes and errors as InverseDynamicsDerivatives, and
+/// Errors::RBDLInvalidParameterError naming the body of the first pivot when H
+/// is not positive definite (a mass-less subtree).
 RBDL_DLLAPI void ForwardDynamicsDerivatives(
     const Model& model, Data& data, const Math::VectorNd& Q, const Math::VectorNd& QDot,
     const Math::VectorNd& Tau, Math::VectorNd& QDDot, Math::MatrixNd& dqddot_dq,
