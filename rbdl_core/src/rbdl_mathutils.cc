@@ -139,7 +139,7 @@ namespace Internal {
 using Math::MatrixNd;
 
 namespace {
-/// ", DoF k of body i ('name')" for the body whose joint moves DoF k.
+/// ", the DoF of body i ('name')" for the body whose joint moves DoF k.
 std::string describeDoF(const Model& model, int k) {
   for (unsigned int i = 1; i < model.mJoints.size(); ++i) {
     const Joint& joint = model.mJoints[i];
