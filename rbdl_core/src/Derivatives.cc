@@ -209,8 +209,7 @@ void assembleDerivatives(const Model& model, Data& data, MatrixNd& dtau_dq, Matr
 /// with m over the ancestors of j, the only nonzeros of row j of L
 /// (Featherstone section 6.5). Rows in increasing order need only finished
 /// ones: O(n^2 d) for ancestor depth d, against O(n^3) for a dense inverse.
-void inverseFromFactor(const Model& model, const MatrixNd& L_T, const std::vector<int>& chain_start,
-                       MatrixNd& Z) {
+void inverseFromFactor(const Model& model, const MatrixNd& L_T, MatrixNd& Z) {
   const int n = static_cast<int>(model.qdot_size);
   double* const z = Z.data();
   for (int j = 0; j < n; ++j) {
@@ -218,24 +217,26 @@ void inverseFromFactor(const Model& model, const MatrixNd& L_T, const std::vecto
     const double* const L_j = L_T.data() + static_cast<ptrdiff_t>(j) * n;  // L_jm
     const int parent = Internal::parentDoF(model.lambda_q, j);
     std::fill(z_j, z_j + j, 0.);
-    Internal::forEachRunToRoot(model.lambda_q, chain_start, parent, [&](int first, int last) {
-      for (int m = first; m <= last; ++m) {
-        const double* const z_m = z + static_cast<ptrdiff_t>(m) * n;
-        const double L_jm = L_j[m];
-        for (int i = 0; i < j; ++i)
-          z_j[i] -= L_jm * z_m[i];
-      }
-    });
+    Internal::forEachRunToRoot(model.lambda_q, model.dof_chain_start, parent,
+                               [&](int first, int last) {
+                                 for (int m = first; m <= last; ++m) {
+                                   const double* const z_m = z + static_cast<ptrdiff_t>(m) * n;
+                                   const double L_jm = L_j[m];
+                                   for (int i = 0; i < j; ++i)
+                                     z_j[i] -= L_jm * z_m[i];
+                                 }
+                               });
     const double inverse_pivot = 1. / L_j[j];
     for (int i = 0; i < j; ++i) {
       z_j[i] *= inverse_pivot;
       z[j + static_cast<ptrdiff_t>(i) * n] = z_j[i];
     }
     double ancestor_sum = 0.;
-    Internal::forEachRunToRoot(model.lambda_q, chain_start, parent, [&](int first, int last) {
-      for (int m = first; m <= last; ++m)
-        ancestor_sum += L_j[m] * z_j[m];
-    });
+    Internal::forEachRunToRoot(model.lambda_q, model.dof_chain_start, parent,
+                               [&](int first, int last) {
+                                 for (int m = first; m <= last; ++m)
+                                   ancestor_sum += L_j[m] * z_j[m];
+                               });
     z_j[j] = inverse_pivot * (inverse_pivot - ancestor_sum);
   }
 }
@@ -327,9 +328,8 @@ void ForwardDynamicsDerivatives(const Model& model, Data& data, const VectorNd& 
   w.rhs = Tau - w.rhs;
   H.setZero();
   CompositeRigidBodyAlgorithm<double>(model, data, Q, H, false);
-  Internal::dofChainStarts(model, w.chain_start);
-  Internal::factorizeLTLTransposed("ForwardDynamicsDerivatives", model, H, w.chain_start);
-  inverseFromFactor(model, H, w.chain_start, dqddot_dtau);
+  Internal::factorizeLTLTransposed("ForwardDynamicsDerivatives", model, H);
+  inverseFromFactor(model, H, dqddot_dtau);
   QDDot.noalias() = dqddot_dtau * w.rhs;
   // d qddot = H^-1 (d tau - dRNEA|qddot).
   inverseDynamicsDerivatives(model, data, Q, QDot, QDDot, H, w.dtau_dqdot, f_ext, true);

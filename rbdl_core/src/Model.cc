@@ -66,6 +66,7 @@ Model::Model() {
   previously_added_body_id = 0;
   gravity = Vector3d(0., -9.81, 0.);
   mJoints.push_back(Joint());
+  joint_rotation_axis.push_back(Internal::unitRotationAxis(mJoints[0]));
   X_T.push_back(SpatialTransform());
   mFixedJointCount = 0;
   multdof3_w_index.push_back(0);
@@ -141,9 +142,15 @@ unsigned int Model::AddBody(const unsigned int parent_id, const SpatialTransform
       movable_parent_id == 0
           ? 0
           : mJoints[movable_parent_id].q_index + mJoints[movable_parent_id].mDoFCount;
-  for (unsigned int k = 0; k < dofs; ++k)
+  for (unsigned int k = 0; k < dofs; ++k) {
     lambda_q.push_back(k == 0 ? parent_last_dof : new_joint.q_index + k);
+    const int dof = static_cast<int>(new_joint.q_index + k);
+    dof_chain_start.push_back(dof > 0 && Internal::parentDoF(lambda_q, dof) == dof - 1
+                                  ? dof_chain_start[static_cast<size_t>(dof) - 1]
+                                  : dof);
+  }
   mJoints.push_back(new_joint);
+  joint_rotation_axis.push_back(Internal::unitRotationAxis(new_joint));
   X_T.push_back(joint_frame * movable_parent_transform);
   I.push_back(SpatialRigidBodyInertia::createFromMassComInertiaC(body.mMass, body.mCenterOfMass,
                                                                  body.mInertia));

@@ -153,18 +153,10 @@ std::string describeDoF(const Model& model, int k) {
 }
 }  // namespace
 
-void dofChainStarts(const Model& model, std::vector<int>& chain_start) {
-  const int n = static_cast<int>(model.qdot_size);
-  chain_start.resize(static_cast<size_t>(n));
-  for (int k = 0; k < n; ++k)
-    chain_start[k] = k > 0 && parentDoF(model.lambda_q, k) == k - 1 ? chain_start[k - 1] : k;
-}
-
 // Featherstone Table 6.3 with k's row of L in column k: for each ancestor i
 // of k, H_ij -= L_ki L_kj over the ancestors j of i. The update runs over all
 // j <= i, where L_kj is zero off k's ancestors, so it is one contiguous loop.
-void factorizeLTLTransposed(const char* function, const Model& model, MatrixNd& H,
-                            const std::vector<int>& chain_start) {
+void factorizeLTLTransposed(const char* function, const Model& model, MatrixNd& H) {
   const int n = static_cast<int>(model.qdot_size);
   double* const L_T = H.data();
   for (int k = n - 1; k >= 0; --k) {
@@ -179,7 +171,7 @@ void factorizeLTLTransposed(const char* function, const Model& model, MatrixNd& 
     const double inverse_pivot = 1. / row_k[k];
     for (int j = 0; j < k; ++j)
       row_k[j] *= inverse_pivot;
-    forEachRunToRoot(model.lambda_q, chain_start, parentDoF(model.lambda_q, k),
+    forEachRunToRoot(model.lambda_q, model.dof_chain_start, parentDoF(model.lambda_q, k),
                      [&](int first, int last) {
                        for (int i = last; i >= first; --i) {
                          double* const row_i = L_T + static_cast<ptrdiff_t>(i) * n;
@@ -200,15 +192,13 @@ namespace Math {
 void SparseFactorizeLTL(const Model& model, MatrixNd& H) {
   checkSquare("SparseFactorizeLTL", model, H);
   const int n = static_cast<int>(model.qdot_size);
-  std::vector<int> chain_start;
-  Internal::dofChainStarts(model, chain_start);
   H.triangularView<Eigen::StrictlyUpper>().setZero();
   for (int k = 0; k < n; ++k)
     for (int i = Internal::parentDoF(model.lambda_q, k); i >= 0;
          i = Internal::parentDoF(model.lambda_q, i))
       H(i, k) = H(k, i);
   H.triangularView<Eigen::StrictlyLower>().setZero();
-  Internal::factorizeLTLTransposed("SparseFactorizeLTL", model, H, chain_start);
+  Internal::factorizeLTLTransposed("SparseFactorizeLTL", model, H);
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < k; ++j)
       H(k, j) = H(j, k), H(j, k) = 0.;

@@ -125,7 +125,8 @@ TEST(CRBAReference, UnitAxisJointsEqualGeneralAxisJoints) {
           std::string(kind == AxisJoints::kUnitTypes ? "unit types" : "Revolute") +
           (flip ? ", flipped" : "");
       for (unsigned int i = 1; i < fast.mJoints.size(); ++i) {
-        const auto axis = Internal::unitRotationAxis(fast.mJoints[i]);
+        const auto axis = Internal::unitRotationAxis(fast, i);  // AddBody's classification
+        EXPECT_EQ(axis.index, Internal::unitRotationAxis(fast.mJoints[i]).index);
         const Vector3d expected = treeAxis(static_cast<int>(i) - 1, flip);
         ASSERT_TRUE(axis) << what << ", joint " << i << " takes the general path";
         EXPECT_EQ(axis.sign * Vector3d::Unit(axis.index), expected) << what << ", joint " << i;

@@ -1,5 +1,7 @@
 // Model construction: ids, names, q layout, emulated joints, fixed bodies,
 // joint frames, quaternions and runtime inertia updates.
+#include <rbdl/tpl/JointTpl.h>
+
 #include "test_helpers.h"
 
 using namespace sinew_test;
@@ -51,6 +53,62 @@ TEST(Model, FloatingBaseLayoutPutsQuaternionWAtTheEnd) {
   // Expanded parent array: the hinge DoF (index 9, 1-based 10) follows the ball's last DoF.
   EXPECT_EQ(model.lambda_q[10], 9u);
   EXPECT_EQ(model.lambda_q[1], 0u);
+}
+
+TEST(Model, AddBodyCachesJointAxesAndDofRuns) {
+  // A floating base, a branch of two legs, and joints on both sides of the
+  // signed-axis classification: Revolute about -e_y and +e_z, a zero-pitch
+  // Helical joint about -e_x (URDF's axis "-1 0 0"), a pitched Helical one, a
+  // Revolute joint about a slanted axis, a Prismatic joint and RevoluteY.
+  Model model;
+  std::mt19937 rng(2);
+  const unsigned int base =
+      model.AddBody(0, SpatialTransform(), Joint(JointTypeFloatingBase), randomBody(rng), "base");
+  const Joint minus_y(JointTypeRevolute, Vector3d(0., -1., 0.));
+  const Joint plus_z(JointTypeRevolute, Vector3d(0., 0., 1.));
+  const Joint helical_minus_x(SpatialVector(-1., 0., 0., 0., 0., 0.));
+  Joint pitched(SpatialVector(0., 0., 1., 0., 0., 0.1));
+  pitched.mJointType = JointTypeHelical;
+  const Joint slanted(JointTypeRevolute, Vector3d(0.6, 0.8, 0.));
+  const Joint slide(JointTypePrismatic, Vector3d(1., 0., 0.));
+  unsigned int parent = base;
+  for (const Joint* joint : {&minus_y, &plus_z, &helical_minus_x})
+    parent = model.AddBody(parent, Xtrans(Vector3d(0., 0.1, 0.)), *joint, randomBody(rng));
+  parent = base;
+  for (const Joint* joint : {static_cast<const Joint*>(&pitched), &slanted, &slide})
+    parent = model.AddBody(parent, Xtrans(Vector3d(0., 0., 0.1)), *joint, randomBody(rng));
+  model.AddBody(parent, SpatialTransform(), Joint(JointTypeRevoluteY), randomBody(rng));
+
+  ASSERT_EQ(model.joint_rotation_axis.size(), model.mJoints.size());
+  EXPECT_FALSE(Internal::unitRotationAxis(model, 0));  // the root
+  const std::vector<std::pair<int, double> > expected = {
+      {-1, 1.}, {-1, 1.},                    // translation and spherical parts of the base
+      {1, -1.}, {2, 1.},  {0, -1.},          // first leg
+      {-1, 1.}, {-1, 1.}, {-1, 1.}, {1, 1.}  // second leg
+  };
+  ASSERT_EQ(model.mJoints.size(), expected.size() + 1);
+  for (unsigned int i = 1; i < model.mJoints.size(); ++i) {
+    const Internal::CoordinateRotationAxis axis = Internal::unitRotationAxis(model, i);
+    EXPECT_EQ(axis.index, expected[i - 1].first) << "body " << i;
+    if (axis) {
+      EXPECT_EQ(axis.sign, expected[i - 1].second) << "body " << i;
+    }
+    EXPECT_EQ(axis.index, Internal::unitRotationAxis(model.mJoints[i]).index) << "body " << i;
+  }
+
+  // DoFs 0-5 (base), 6-8 (first leg) form one run; the second leg starts a
+  // new run at 9, as its parent is DoF 5 and not 8.
+  const std::vector<int> expected_starts = {0, 0, 0, 0, 0, 0, 0, 0, 0, 9, 9, 9, 9};
+  EXPECT_EQ(model.dof_chain_start, expected_starts);
+  const Model copy = model;
+  EXPECT_EQ(copy.dof_chain_start, expected_starts);
+  EXPECT_EQ(Internal::unitRotationAxis(copy, 3).index, 1);
+  // The runs from DoF 12 to the root: [9, 12], then [0, 5].
+  std::vector<std::pair<int, int> > runs;
+  Internal::forEachRunToRoot(model.lambda_q, model.dof_chain_start, 12,
+                             [&](int first, int last) { runs.emplace_back(first, last); });
+  const std::vector<std::pair<int, int> > expected_runs = {{9, 12}, {0, 5}};
+  EXPECT_EQ(runs, expected_runs);
 }
 
 TEST(Model, EmulatedJointsCreateVirtualBodies) {

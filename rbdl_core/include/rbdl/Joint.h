@@ -107,6 +107,51 @@ struct RBDL_DLLAPI Joint {
   void setAxes(std::initializer_list<Math::SpatialVector> axes);
 };
 
+namespace Internal {
+
+/// The axis after `axis` in the cyclic order x, y, z (no division, unlike % 3).
+inline int nextAxis(int axis) {
+  return axis == 2 ? 0 : axis + 1;
+}
+
+/// A rotation about a signed coordinate axis, S = sign e_index (child
+/// coordinates); index -1 when the joint is not such a rotation.
+struct CoordinateRotationAxis {
+  int index;    ///< 0 = x, 1 = y, 2 = z; -1 for every other joint.
+  double sign;  ///< +1 or -1.
+  explicit operator bool() const { return index >= 0; }
+};
+
+/// The signed coordinate axis of RevoluteX/Y/Z joints and of the one-DoF
+/// Revolute and Helical (zero pitch) joints about +-e_k: URDF's axis
+/// "-1 0 0" (six of ANYmal C's twelve joints) becomes a zero-pitch Helical joint, as in
+/// RBDL, and takes the same fast paths as RevoluteX with the sign applied.
+inline CoordinateRotationAxis unitRotationAxis(const Joint& joint) {
+  switch (joint.mJointType) {
+    case JointTypeRevoluteX:
+      return {0, 1.};
+    case JointTypeRevoluteY:
+      return {1, 1.};
+    case JointTypeRevoluteZ:
+      return {2, 1.};
+    case JointTypeRevolute:
+    case JointTypeHelical: {
+      const Math::SpatialVector& axis = joint.mJointAxes[0];
+      if (axis[3] != 0. || axis[4] != 0. || axis[5] != 0.) return {-1, 1.};
+      for (int k = 0; k < 3; ++k) {
+        const int b = nextAxis(k), d = nextAxis(b);
+        if ((axis[k] == 1. || axis[k] == -1.) && axis[b] == 0. && axis[d] == 0.)
+          return {k, axis[k]};
+      }
+      return {-1, 1.};
+    }
+    default:
+      return {-1, 1.};
+  }
+}
+
+}  // namespace Internal
+
 /// RBDL-style joint calculation on the Model's own state: fills
 /// X_J, X_lambda, S (or multdof3_S), v_J and c_J of joint joint_id.
 RBDL_DLLAPI void jcalc(Model& model, unsigned int joint_id, const Math::VectorNd& q,

@@ -134,8 +134,6 @@ struct DataTpl {
     Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> dtau_dqdot;
     /// Per DoF: tau - C(q, qdot), the right-hand side of H qddot.
     Eigen::Matrix<T, Eigen::Dynamic, 1> rhs;
-    /// Per DoF: first DoF of its unbranched run (Internal::dofChainStarts).
-    std::vector<int> chain_start;
   };
   DerivativeWork derivative_work;  ///< Work arrays of the analytic derivatives.
 };
@@ -157,6 +155,11 @@ struct RBDL_DLLAPI Model : public DataTpl<double> {
   std::vector<unsigned int> lambda_q;
   /// Children of each body.
   std::vector<std::vector<unsigned int> > mu;
+  /// Sinew addition: for each DoF k (0-based), the first DoF of the longest
+  /// run first, first + 1, ..., k in which each DoF is the parent of the next
+  /// (lambda_q), kept by AddBody. The ancestors of a DoF are a few such runs
+  /// (Internal::forEachRunToRoot), walked without following lambda_q entry by entry.
+  std::vector<int> dof_chain_start;
 
   unsigned int dof_count;  ///< Number of degrees of freedom.
   /// Size of q: dof_count plus one w entry per spherical joint.
@@ -172,6 +175,12 @@ struct RBDL_DLLAPI Model : public DataTpl<double> {
   std::vector<Joint> mJoints;
   /// Joint indices grouped by joint type.
   std::vector<unsigned int> mJointUpdateOrder;
+  /// Sinew addition: the signed coordinate axis of each body's joint (index -1
+  /// for every joint that is not a rotation about +-e_k, and for the root),
+  /// classified once by AddBody with Internal::unitRotationAxis(const Joint&)
+  /// so the algorithms' fast paths do not re-examine the joint's axes. A joint
+  /// edited in mJoints after AddBody keeps the classification of the original.
+  std::vector<Internal::CoordinateRotationAxis> joint_rotation_axis;
   /// Fixed transform from the parent body's frame to each joint's frame.
   std::vector<Math::SpatialTransform> X_T;
   unsigned int mFixedJointCount;  ///< Number of fixed bodies.

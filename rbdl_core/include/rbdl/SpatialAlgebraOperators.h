@@ -14,7 +14,36 @@
 
 #include "rbdl/rbdl_eigenmath.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace RigidBodyDynamics {
+namespace Internal {
+
+/// The 6-vector (r0, ..., r5). For double it is written as three pairs: Eigen
+/// reads 6-vectors two entries at a time (also with AVX, as 4 does not divide
+/// 6), and a pair loaded from two separate scalar stores waits until both
+/// have retired (no store forwarding), which the written-out operators below
+/// would otherwise cause in every Eigen expression that reads their results.
+template <typename S>
+inline Eigen::Matrix<S, 6, 1> spatialVectorOf(const S& r0, const S& r1, const S& r2, const S& r3,
+                                              const S& r4, const S& r5) {
+  Eigen::Matrix<S, 6, 1> v;
+#if defined(__SSE2__)
+  if constexpr (std::is_same<S, double>::value) {
+    _mm_storeu_pd(v.data(), _mm_set_pd(r1, r0));
+    _mm_storeu_pd(v.data() + 2, _mm_set_pd(r3, r2));
+    _mm_storeu_pd(v.data() + 4, _mm_set_pd(r5, r4));
+    return v;
+  }
+#endif
+  v[0] = r0, v[1] = r1, v[2] = r2, v[3] = r3, v[4] = r4, v[5] = r5;
+  return v;
+}
+
+}  // namespace Internal
+
 namespace Math {
 
 /// Skew-symmetric cross-product matrix: VectorCrossMatrix(a) * b == a.cross(b).
@@ -89,14 +118,11 @@ struct SpatialRigidBodyInertiaTpl {
       // the CRBA's time on the quadrupeds).
       const S w0 = mv[0], w1 = mv[1], w2 = mv[2], v0 = mv[3], v1 = mv[4], v2 = mv[5];
       const S h0 = h[0], h1 = h[1], h2 = h[2];
-      SVec f;
-      f[0] = Ixx * w0 + Iyx * w1 + Izx * w2 + (h1 * v2 - h2 * v1);
-      f[1] = Iyx * w0 + Iyy * w1 + Izy * w2 + (h2 * v0 - h0 * v2);
-      f[2] = Izx * w0 + Izy * w1 + Izz * w2 + (h0 * v1 - h1 * v0);
-      f[3] = m * v0 - (h1 * w2 - h2 * w1);
-      f[4] = m * v1 - (h2 * w0 - h0 * w2);
-      f[5] = m * v2 - (h0 * w1 - h1 * w0);
-      return f;
+      return Internal::spatialVectorOf<S>(
+          Ixx * w0 + Iyx * w1 + Izx * w2 + (h1 * v2 - h2 * v1),
+          Iyx * w0 + Iyy * w1 + Izy * w2 + (h2 * v0 - h0 * v2),
+          Izx * w0 + Izy * w1 + Izz * w2 + (h0 * v1 - h1 * v0), m * v0 - (h1 * w2 - h2 * w1),
+          m * v1 - (h2 * w0 - h0 * w2), m * v2 - (h0 * w1 - h1 * w0));
     }
     const Vec3 w = mv.template head<3>();
     const Vec3 vo = mv.template tail<3>();
@@ -213,14 +239,10 @@ struct SpatialTransformTpl {
     const S l0 = v_sp[3] - (r[1] * w2 - r[2] * w1);
     const S l1 = v_sp[4] - (r[2] * w0 - r[0] * w2);
     const S l2 = v_sp[5] - (r[0] * w1 - r[1] * w0);
-    SVec result;
-    result[0] = E(0, 0) * w0 + E(0, 1) * w1 + E(0, 2) * w2;
-    result[1] = E(1, 0) * w0 + E(1, 1) * w1 + E(1, 2) * w2;
-    result[2] = E(2, 0) * w0 + E(2, 1) * w1 + E(2, 2) * w2;
-    result[3] = E(0, 0) * l0 + E(0, 1) * l1 + E(0, 2) * l2;
-    result[4] = E(1, 0) * l0 + E(1, 1) * l1 + E(1, 2) * l2;
-    result[5] = E(2, 0) * l0 + E(2, 1) * l1 + E(2, 2) * l2;
-    return result;
+    return Internal::spatialVectorOf<S>(
+        E(0, 0) * w0 + E(0, 1) * w1 + E(0, 2) * w2, E(1, 0) * w0 + E(1, 1) * w1 + E(1, 2) * w2,
+        E(2, 0) * w0 + E(2, 1) * w1 + E(2, 2) * w2, E(0, 0) * l0 + E(0, 1) * l1 + E(0, 2) * l2,
+        E(1, 0) * l0 + E(1, 1) * l1 + E(1, 2) * l2, E(2, 0) * l0 + E(2, 1) * l1 + E(2, 2) * l2);
   }
 
   /// Transforms a force vector backwards: X^T * f.
@@ -235,14 +257,13 @@ struct SpatialTransformTpl {
     // [E^T n + r x E^T f; E^T f], written out like apply().
     const S n0 = f_sp[0], n1 = f_sp[1], n2 = f_sp[2];
     const S f0 = f_sp[3], f1 = f_sp[4], f2 = f_sp[5];
-    SVec result;
-    result[3] = E(0, 0) * f0 + E(1, 0) * f1 + E(2, 0) * f2;
-    result[4] = E(0, 1) * f0 + E(1, 1) * f1 + E(2, 1) * f2;
-    result[5] = E(0, 2) * f0 + E(1, 2) * f1 + E(2, 2) * f2;
-    result[0] = E(0, 0) * n0 + E(1, 0) * n1 + E(2, 0) * n2 + (r[1] * result[5] - r[2] * result[4]);
-    result[1] = E(0, 1) * n0 + E(1, 1) * n1 + E(2, 1) * n2 + (r[2] * result[3] - r[0] * result[5]);
-    result[2] = E(0, 2) * n0 + E(1, 2) * n1 + E(2, 2) * n2 + (r[0] * result[4] - r[1] * result[3]);
-    return result;
+    const S t0 = E(0, 0) * f0 + E(1, 0) * f1 + E(2, 0) * f2;
+    const S t1 = E(0, 1) * f0 + E(1, 1) * f1 + E(2, 1) * f2;
+    const S t2 = E(0, 2) * f0 + E(1, 2) * f1 + E(2, 2) * f2;
+    return Internal::spatialVectorOf<S>(
+        E(0, 0) * n0 + E(1, 0) * n1 + E(2, 0) * n2 + (r[1] * t2 - r[2] * t1),
+        E(0, 1) * n0 + E(1, 1) * n1 + E(2, 1) * n2 + (r[2] * t0 - r[0] * t2),
+        E(0, 2) * n0 + E(1, 2) * n1 + E(2, 2) * n2 + (r[0] * t1 - r[1] * t0), t0, t1, t2);
   }
 
   /// Transforms a force vector: X^* * f = [E (n - r x f); E f].
@@ -456,14 +477,10 @@ inline Eigen::Matrix<S, 6, 1> crossmTpl(const Eigen::Matrix<S, 6, 1>& v1,
   if constexpr (std::is_floating_point<S>::value) {  // written out, see RBI operator*
     const S a0 = v1[0], a1 = v1[1], a2 = v1[2], b0 = v1[3], b1 = v1[4], b2 = v1[5];
     const S c0 = v2[0], c1 = v2[1], c2 = v2[2], d0 = v2[3], d1 = v2[4], d2 = v2[5];
-    Eigen::Matrix<S, 6, 1> r;
-    r[0] = a1 * c2 - a2 * c1;
-    r[1] = a2 * c0 - a0 * c2;
-    r[2] = a0 * c1 - a1 * c0;
-    r[3] = (a1 * d2 - a2 * d1) + (b1 * c2 - b2 * c1);
-    r[4] = (a2 * d0 - a0 * d2) + (b2 * c0 - b0 * c2);
-    r[5] = (a0 * d1 - a1 * d0) + (b0 * c1 - b1 * c0);
-    return r;
+    return Internal::spatialVectorOf<S>(a1 * c2 - a2 * c1, a2 * c0 - a0 * c2, a0 * c1 - a1 * c0,
+                                        (a1 * d2 - a2 * d1) + (b1 * c2 - b2 * c1),
+                                        (a2 * d0 - a0 * d2) + (b2 * c0 - b0 * c2),
+                                        (a0 * d1 - a1 * d0) + (b0 * c1 - b1 * c0));
   }
   const Eigen::Matrix<S, 3, 1> w1 = v1.template head<3>();
   Eigen::Matrix<S, 6, 1> r;
@@ -494,14 +511,10 @@ inline Eigen::Matrix<S, 6, 1> crossfTpl(const Eigen::Matrix<S, 6, 1>& v,
   if constexpr (std::is_floating_point<S>::value) {  // written out, see RBI operator*
     const S a0 = v[0], a1 = v[1], a2 = v[2], b0 = v[3], b1 = v[4], b2 = v[5];
     const S n0 = f[0], n1 = f[1], n2 = f[2], f0 = f[3], f1 = f[4], f2 = f[5];
-    Eigen::Matrix<S, 6, 1> r;
-    r[0] = (a1 * n2 - a2 * n1) + (b1 * f2 - b2 * f1);
-    r[1] = (a2 * n0 - a0 * n2) + (b2 * f0 - b0 * f2);
-    r[2] = (a0 * n1 - a1 * n0) + (b0 * f1 - b1 * f0);
-    r[3] = a1 * f2 - a2 * f1;
-    r[4] = a2 * f0 - a0 * f2;
-    r[5] = a0 * f1 - a1 * f0;
-    return r;
+    return Internal::spatialVectorOf<S>((a1 * n2 - a2 * n1) + (b1 * f2 - b2 * f1),
+                                        (a2 * n0 - a0 * n2) + (b2 * f0 - b0 * f2),
+                                        (a0 * n1 - a1 * n0) + (b0 * f1 - b1 * f0),
+                                        a1 * f2 - a2 * f1, a2 * f0 - a0 * f2, a0 * f1 - a1 * f0);
   }
   const Eigen::Matrix<S, 3, 1> w = v.template head<3>();
   Eigen::Matrix<S, 6, 1> r;

@@ -176,13 +176,9 @@ inline int parentDoF(const std::vector<unsigned int>& lambda_q, int k) {
   return static_cast<int>(lambda_q[static_cast<size_t>(k) + 1]) - 1;
 }
 
-/// Sets chain_start[k] (0-based DoFs) to the first DoF of the longest run
-/// first, first + 1, ..., k in which each DoF is the parent of the next: the
-/// ancestors of a DoF are a few such runs, walked by forEachRunToRoot.
-RBDL_DLLAPI void dofChainStarts(const Model& model, std::vector<int>& chain_start);
-
 /// Calls visit(first, last) for the runs [first, last] of DoFs on the path
 /// from DoF `from` to the root, `from`'s run first; from = -1 visits none.
+/// chain_start is Model::dof_chain_start.
 template <typename Visit>
 inline void forEachRunToRoot(const std::vector<unsigned int>& lambda_q,
                              const std::vector<int>& chain_start, int from, Visit&& visit) {
@@ -198,8 +194,8 @@ inline void forEachRunToRoot(const std::vector<unsigned int>& lambda_q,
 /// be zero, as CompositeRigidBodyAlgorithm leaves them in a zeroed H; the
 /// strict lower triangle is not used. Throws RBDLInvalidParameterError,
 /// prefixed with `function`, naming the first pivot that is not positive.
-RBDL_DLLAPI void factorizeLTLTransposed(const char* function, const Model& model, Math::MatrixNd& H,
-                                        const std::vector<int>& chain_start);
+RBDL_DLLAPI void factorizeLTLTransposed(const char* function, const Model& model,
+                                        Math::MatrixNd& H);
 
 }  // namespace Internal
 

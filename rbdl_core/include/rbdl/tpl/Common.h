@@ -123,6 +123,7 @@ inline void checkBodyId(const char* function, const Model& model, unsigned int b
 template <typename T>
 inline void checkQuaternions(const char* function, const Model& model,
                              const Math::VectorNTpl<T>& Q) {
+  if (model.q_size == model.dof_count) return;  // no spherical joint
   for (unsigned int i = 1; i < model.mJoints.size(); ++i) {
     if (model.mJoints[i].mJointType != JointTypeSpherical) continue;
     const unsigned int qi = model.mJoints[i].q_index;

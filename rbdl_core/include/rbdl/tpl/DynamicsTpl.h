@@ -49,7 +49,7 @@ void rneaForwardPass(const Model& model, DataTpl<T>& data, const Math::VectorNTp
   for (unsigned int i = 1; i < n; ++i) {
     if constexpr (UpdateVelocities) forwardVelocityStep(model, data, i, Q, QDot);
     data.a[i] = data.X_lambda[i].apply(data.a[model.lambda[i]]) + data.c[i];
-    const CoordinateRotationAxis axis = unitRotationAxis(model.mJoints[i]);
+    const CoordinateRotationAxis axis = unitRotationAxis(model, i);
     if (QDDot && axis) {
       data.a[i][axis.index] += T(axis.sign) * (*QDDot)[model.mJoints[i].q_index];
     } else if (QDDot) {
@@ -71,7 +71,7 @@ template <typename T>
 void rneaBackwardPass(const Model& model, DataTpl<T>& data, Math::VectorNTpl<T>& Tau) {
   for (unsigned int i = static_cast<unsigned int>(model.mBodies.size()) - 1; i > 0; --i) {
     const unsigned int qi = model.mJoints[i].q_index;
-    const CoordinateRotationAxis axis = unitRotationAxis(model.mJoints[i]);
+    const CoordinateRotationAxis axis = unitRotationAxis(model, i);
     if (axis) {
       Tau[qi] = T(axis.sign) * data.f[i][axis.index];
     } else {
@@ -138,7 +138,7 @@ void abaBackwardForward(const char* function, const Model& model, DataTpl<T>& da
       Ia = data.IA[i] - UDinv * U3.transpose();
       pa = data.pA[i] + UDinv * data.multdof3_u[i];
     } else {
-      const CoordinateRotationAxis axis = unitRotationAxis(joint);
+      const CoordinateRotationAxis axis = unitRotationAxis(model, i);
       if (axis) {  // S = +-e_axis: U is +-a column of IA, d a diagonal entry
         data.U[i] = T(axis.sign) * data.IA[i].col(axis.index);
         data.d[i] = data.IA[i](axis.index, axis.index);
@@ -180,7 +180,7 @@ void abaBackwardForward(const char* function, const Model& model, DataTpl<T>& da
       ai += data.multdof3_S[i] * qdd3;
     } else {
       QDDot[qi] = (data.u[i] - data.U[i].dot(ai)) / data.d[i];
-      const CoordinateRotationAxis axis = unitRotationAxis(joint);
+      const CoordinateRotationAxis axis = unitRotationAxis(model, i);
       if (axis)
         ai[axis.index] += T(axis.sign) * QDDot[qi];
       else
@@ -239,7 +239,7 @@ inline void writeBaseMotionSubspace(const Model& model, DataTpl<T>& data, unsign
     S[4] = X.r[2] * w0 - X.r[0] * w2;
     S[5] = X.r[0] * w1 - X.r[1] * w0;
   };
-  if (const CoordinateRotationAxis axis = unitRotationAxis(joint)) {
+  if (const CoordinateRotationAxis axis = unitRotationAxis(model, i)) {
     rotation_column(axis.index, T(axis.sign), qi);
     return;
   }
@@ -289,8 +289,7 @@ void CompositeRigidBodyAlgorithm(const Model& model, DataTpl<T>& data, const Mat
   // dot products instead of a chain of transforms up the tree.
   for (unsigned int i = 1; i < n; ++i) {
     if (update_kinematics) jcalc_X_lambda_S(model, data, i, Q);
-    const unsigned int lambda = model.lambda[i];
-    data.X_base[i] = lambda != 0 ? data.X_lambda[i] * data.X_base[lambda] : data.X_lambda[i];
+    Internal::updateBaseTransform(model, data, i);
     data.Ic_base[i] = data.X_base[i].applyTranspose(Internal::castScalar<T>(model.I[i]));
     Internal::writeBaseMotionSubspace(model, data, i);
   }

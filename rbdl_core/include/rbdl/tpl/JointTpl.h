@@ -51,7 +51,6 @@ void DataTpl<T>::resize(const Model& model) {
   derivative_work.H.setZero(model.qdot_size, model.qdot_size);
   derivative_work.dtau_dqdot.setZero(model.qdot_size, model.qdot_size);
   derivative_work.rhs.setZero(model.qdot_size);
-  derivative_work.chain_start.assign(model.qdot_size, 0);
   for (size_t i = 1; i < n; ++i) {
     const Joint& joint = model.mJoints[i];
     if (joint.mJointType == JointTypeCustom) continue;
@@ -89,45 +88,10 @@ inline void eulerAxes(JointType type, int axes[3]) {
   }
 }
 
-/// The axis after `axis` in the cyclic order x, y, z (no division, unlike % 3).
-inline int nextAxis(int axis) {
-  return axis == 2 ? 0 : axis + 1;
-}
-
-/// A rotation about a signed coordinate axis, S = sign e_index (child
-/// coordinates); index -1 when the joint is not such a rotation.
-struct CoordinateRotationAxis {
-  int index;    ///< 0 = x, 1 = y, 2 = z; -1 for every other joint.
-  double sign;  ///< +1 or -1.
-  explicit operator bool() const { return index >= 0; }
-};
-
-/// The signed coordinate axis of RevoluteX/Y/Z joints and of the one-DoF
-/// Revolute and Helical (zero pitch) joints about +-e_k: URDF's axis
-/// "-1 0 0" (six of ANYmal C's twelve joints) becomes a zero-pitch Helical joint, as in
-/// RBDL, and takes the same fast paths as RevoluteX with the sign applied.
-inline CoordinateRotationAxis unitRotationAxis(const Joint& joint) {
-  switch (joint.mJointType) {
-    case JointTypeRevoluteX:
-      return {0, 1.};
-    case JointTypeRevoluteY:
-      return {1, 1.};
-    case JointTypeRevoluteZ:
-      return {2, 1.};
-    case JointTypeRevolute:
-    case JointTypeHelical: {
-      const Math::SpatialVector& axis = joint.mJointAxes[0];
-      if (axis[3] != 0. || axis[4] != 0. || axis[5] != 0.) return {-1, 1.};
-      for (int k = 0; k < 3; ++k) {
-        const int b = nextAxis(k), d = nextAxis(b);
-        if ((axis[k] == 1. || axis[k] == -1.) && axis[b] == 0. && axis[d] == 0.)
-          return {k, axis[k]};
-      }
-      return {-1, 1.};
-    }
-    default:
-      return {-1, 1.};
-  }
+/// The signed coordinate axis of body i's joint (Model::joint_rotation_axis,
+/// classified by AddBody with unitRotationAxis(const Joint&)).
+inline CoordinateRotationAxis unitRotationAxis(const Model& model, unsigned int i) {
+  return model.joint_rotation_axis[i];
 }
 
 template <typename T>
@@ -135,6 +99,43 @@ inline Eigen::Matrix<T, 3, 1> unitAxis(int axis) {
   Eigen::Matrix<T, 3, 1> e = Eigen::Matrix<T, 3, 1>::Zero();
   e[axis] = T(1);
   return e;
+}
+
+/// jcalc of a rotation about the signed coordinate axis `unit_axis` (see
+/// unitRotationAxis): X_J, X_lambda and, with qdot, v_J and c_J = 0.
+template <typename T>
+EIGEN_ALWAYS_INLINE void jcalcCoordinateRotation(const Model& model, DataTpl<T>& data,
+                                                 unsigned int i, CoordinateRotationAxis unit_axis,
+                                                 const Math::VectorNTpl<T>& q,
+                                                 const Math::VectorNTpl<T>* qdot) {
+  const unsigned int qi = model.mJoints[i].q_index;
+  const int axis = unit_axis.index;
+  using std::cos;
+  using std::sin;
+  // A rotation about -e_k by q is one about e_k by -q.
+  const T s = T(unit_axis.sign) * sin(q[qi]), c = cos(q[qi]);
+  // E = R_axis(q) (Featherstone eq. 2.19): identity on `axis`, a plane
+  // rotation on the other two, so X_J X_T needs only 12 products of E.
+  const int b = nextAxis(axis), d = nextAxis(b);
+  Math::SpatialTransformTpl<T>& XJ = data.X_J[i];
+  XJ.E.setZero();
+  XJ.E(axis, axis) = T(1);
+  XJ.E(b, b) = c;
+  XJ.E(d, d) = c;
+  XJ.E(b, d) = s;
+  XJ.E(d, b) = -s;
+  XJ.r.setZero();
+  if (qdot) {
+    data.v_J[i].setZero();
+    data.v_J[i][axis] = T(unit_axis.sign) * (*qdot)[qi];
+    data.c_J[i].setZero();
+  }
+  const auto& XT = castScalar<T>(model.X_T[i]);
+  Math::SpatialTransformTpl<T>& X = data.X_lambda[i];
+  X.E.row(axis) = XT.E.row(axis);
+  X.E.row(b) = c * XT.E.row(b) + s * XT.E.row(d);
+  X.E.row(d) = c * XT.E.row(d) - s * XT.E.row(b);
+  X.r = XT.r;
 }
 
 /// Position-level joint calculation; with qdot also v_J and c_J.
@@ -146,34 +147,8 @@ void jcalcImpl(const Model& model, DataTpl<T>& data, unsigned int i, const Math:
   const Joint& joint = model.mJoints[i];
   const unsigned int qi = joint.q_index;
   Math::SpatialTransformTpl<T>& XJ = data.X_J[i];
-  const CoordinateRotationAxis unit_axis = unitRotationAxis(joint);
-  if (unit_axis) {
-    const int axis = unit_axis.index;
-    using std::cos;
-    using std::sin;
-    // A rotation about -e_k by q is one about e_k by -q.
-    const T s = T(unit_axis.sign) * sin(q[qi]), c = cos(q[qi]);
-    // E = R_axis(q) (Featherstone eq. 2.19): identity on `axis`, a plane
-    // rotation on the other two, so X_J X_T needs only 12 products of E.
-    const int b = nextAxis(axis), d = nextAxis(b);
-    XJ.E.setZero();
-    XJ.E(axis, axis) = T(1);
-    XJ.E(b, b) = c;
-    XJ.E(d, d) = c;
-    XJ.E(b, d) = s;
-    XJ.E(d, b) = -s;
-    XJ.r.setZero();
-    if (qdot) {
-      data.v_J[i].setZero();
-      data.v_J[i][axis] = T(unit_axis.sign) * (*qdot)[qi];
-      data.c_J[i].setZero();
-    }
-    const auto& XT = castScalar<T>(model.X_T[i]);
-    Math::SpatialTransformTpl<T>& X = data.X_lambda[i];
-    X.E.row(axis) = XT.E.row(axis);
-    X.E.row(b) = c * XT.E.row(b) + s * XT.E.row(d);
-    X.E.row(d) = c * XT.E.row(d) - s * XT.E.row(b);
-    X.r = XT.r;
+  if (const CoordinateRotationAxis unit_axis = unitRotationAxis(model, i)) {
+    jcalcCoordinateRotation(model, data, i, unit_axis, q, qdot);
     return;
   }
   switch (joint.mJointType) {
@@ -303,6 +278,14 @@ void jcalc_X_lambda_S(const Model& model, DataTpl<T>& data, unsigned int joint_i
 
 namespace Internal {
 
+/// X_base_i = X_lambda_i X_base_lambda: the transform from base to body i
+/// coordinates (X_lambda_i for a child of the root).
+template <typename T>
+inline void updateBaseTransform(const Model& model, DataTpl<T>& data, unsigned int i) {
+  const unsigned int lambda = model.lambda[i];
+  data.X_base[i] = lambda != 0 ? data.X_lambda[i] * data.X_base[lambda] : data.X_lambda[i];
+}
+
 /// One body of a velocity-level forward pass (Featherstone Table 5.1, lines
 /// 4-6): the joint calculation, X_base_i = X_lambda_i X_base_lambda, the
 /// velocity v_i = X_lambda_i v_lambda + v_J (body coordinates, rad/s and m/s)
@@ -312,14 +295,17 @@ namespace Internal {
 template <typename T>
 inline void forwardVelocityStep(const Model& model, DataTpl<T>& data, unsigned int i,
                                 const Math::VectorNTpl<T>& q, const Math::VectorNTpl<T>& qdot) {
-  jcalc(model, data, i, q, qdot);
+  const CoordinateRotationAxis joint_axis = unitRotationAxis(model, i);
+  if (joint_axis)
+    jcalcCoordinateRotation(model, data, i, joint_axis, q, &qdot);
+  else
+    jcalc(model, data, i, q, qdot);
+  updateBaseTransform(model, data, i);
   const unsigned int lambda = model.lambda[i];
-  data.X_base[i] = lambda != 0 ? data.X_lambda[i] * data.X_base[lambda] : data.X_lambda[i];
   // AD scalars take the general path: its products keep the derivative
   // vectors of all six entries sized alike (see SpatialTransformTpl::apply).
-  const CoordinateRotationAxis unit_axis = std::is_floating_point<T>::value
-                                               ? unitRotationAxis(model.mJoints[i])
-                                               : CoordinateRotationAxis{-1, 1.};
+  const CoordinateRotationAxis unit_axis =
+      std::is_floating_point<T>::value ? joint_axis : CoordinateRotationAxis{-1, 1.};
   if (!unit_axis) {
     data.v[i] = data.X_lambda[i].apply(data.v[lambda]) + data.v_J[i];
     data.c[i] = data.c_J[i] + Math::crossmTpl<T>(data.v[i], data.v_J[i]);
@@ -331,15 +317,19 @@ inline void forwardVelocityStep(const Model& model, DataTpl<T>& data, unsigned i
   v = data.X_lambda[i].apply(data.v[lambda]);
   v[axis] += qd;
   // a x e_k = (a_{k+2}) e_{k+1} - (a_{k+1}) e_{k+2}, for the angular and the linear part
-  // (eq. 2.31).
-  const int b = nextAxis(axis), d = nextAxis(b);
-  Math::SpatialVectorTpl<T>& c = data.c[i];
-  c[axis] = T(0);
-  c[b] = qd * v[d];
-  c[d] = -qd * v[b];
-  c[3 + axis] = T(0);
-  c[3 + b] = qd * v[3 + d];
-  c[3 + d] = -qd * v[3 + b];
+  // (eq. 2.31). One case per axis keeps the entries in registers.
+  const T zero(0);
+  switch (axis) {
+    case 0:
+      data.c[i] = spatialVectorOf<T>(zero, qd * v[2], -qd * v[1], zero, qd * v[5], -qd * v[4]);
+      break;
+    case 1:
+      data.c[i] = spatialVectorOf<T>(-qd * v[2], zero, qd * v[0], -qd * v[5], zero, qd * v[3]);
+      break;
+    default:
+      data.c[i] = spatialVectorOf<T>(qd * v[1], -qd * v[0], zero, qd * v[4], -qd * v[3], zero);
+      break;
+  }
 }
 
 }  // namespace Internal

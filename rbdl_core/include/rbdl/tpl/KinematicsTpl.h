@@ -85,8 +85,7 @@ void updateKinematicsOfBodies(const char* fn, const Model& model, DataTpl<T>& da
   if (Q && !QDot) {
     for (unsigned int i = first_body; i < n; ++i) {
       jcalc_X_lambda_S(model, data, i, *Q);
-      const unsigned int lambda = model.lambda[i];
-      data.X_base[i] = lambda != 0 ? data.X_lambda[i] * data.X_base[lambda] : data.X_lambda[i];
+      updateBaseTransform(model, data, i);
     }
   }
   if (QDot) {
