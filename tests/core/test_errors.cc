@@ -1,5 +1,7 @@
 // Every bad-input path raises the matching Errors::RBDL*Error with a
 // message that names the argument and the expected and actual values.
+#include <rbdl/tpl/Common.h>
+
 #include "test_helpers.h"
 
 using namespace sinew_test;
@@ -61,6 +63,32 @@ TEST_F(BadInput, WrongVectorSizesNameArgumentAndSizes) {
                "UpdateKinematicsCustom", "QDot");
   EXPECT_ERROR(model_.GetQuaternion(model_.GetBodyId("floating_base"), short_v),
                Errors::RBDLSizeMismatchError, "GetQuaternion");
+}
+
+TEST(StateCheck, EveryNonFiniteEntryIsFoundAndExtremeFiniteValuesPass) {
+  // The check ORs the exponent fields of all entries in one (vectorized)
+  // loop: every position, including the tail of odd sizes, must be found.
+  const double inf = std::numeric_limits<double>::infinity();
+  const double finite_extremes[] = {std::numeric_limits<double>::max(),
+                                    -std::numeric_limits<double>::max(),
+                                    std::numeric_limits<double>::denorm_min(),
+                                    -0.,
+                                    1e-308,
+                                    1.};
+  for (long n = 1; n <= 9; ++n) {
+    VectorNd v(n);
+    for (long k = 0; k < n; ++k)
+      v[k] = finite_extremes[k % 6];
+    EXPECT_NO_THROW(Internal::checkState("check", "v", v, n, "n")) << "size " << n;
+    for (long k = 0; k < n; ++k)
+      for (double bad : {inf, -inf, std::numeric_limits<double>::quiet_NaN()}) {
+        VectorNd w = v;
+        w[k] = bad;
+        const std::string index = "v[" + std::to_string(k) + "]";
+        EXPECT_ERROR(Internal::checkState("check", "v", w, n, "n"),
+                     Errors::RBDLInvalidParameterError, index.c_str());
+      }
+  }
 }
 
 TEST_F(BadInput, NonFiniteStateIsRejected) {

@@ -4,6 +4,8 @@
 #define RBDL_TPL_COMMON_H
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -96,6 +98,20 @@ inline void checkState(const char* function, const char* argument,
                        const Eigen::MatrixBase<Derived>& v, long expected,
                        const char* expected_what) {
   checkVectorSize(function, argument, v, expected, expected_what);
+  if constexpr (std::is_same<typename Derived::Scalar, double>::value) {
+    // A double is infinite or NaN when its 11 exponent bits are all ones, that
+    // is when exponent + 1 reaches 0x800. OR-ing exponent + 1 over all entries
+    // is one branch-free integer loop (which the compiler vectorizes); only
+    // when bit 0x800 is set is the offending entry searched for.
+    std::uint64_t exponents_plus_one = 0;
+    for (long k = 0; k < expected; ++k) {
+      const double value = v.coeff(k);
+      std::uint64_t bits;
+      std::memcpy(&bits, &value, sizeof bits);
+      exponents_plus_one |= ((bits >> 52) & 0x7ffu) + 1u;
+    }
+    if (!(exponents_plus_one & 0x800u)) return;
+  }
   for (long k = 0; k < expected; ++k) {
     const double value = scalarValue(v.coeff(k));
     if (!std::isfinite(value)) throwNonFinite(function, argument, k, value);
@@ -123,9 +139,12 @@ inline void checkBodyId(const char* function, const Model& model, unsigned int b
 template <typename T>
 inline void checkQuaternions(const char* function, const Model& model,
                              const Math::VectorNTpl<T>& Q) {
-  if (model.q_size == model.dof_count) return;  // no spherical joint
-  for (unsigned int i = 1; i < model.mJoints.size(); ++i) {
+  // Each spherical joint has one w entry after the dof_count others: the loop
+  // stops at the last spherical joint (for a floating base, at its second body).
+  unsigned int spherical_left = model.q_size - model.dof_count;
+  for (unsigned int i = 1; spherical_left > 0 && i < model.mJoints.size(); ++i) {
     if (model.mJoints[i].mJointType != JointTypeSpherical) continue;
+    --spherical_left;
     const unsigned int qi = model.mJoints[i].q_index;
     const double x = scalarValue(Q[qi]), y = scalarValue(Q[qi + 1]), z = scalarValue(Q[qi + 2]),
                  w = scalarValue(Q[model.multdof3_w_index[i]]);
