@@ -9,6 +9,7 @@ add_library(sinew_core
   src/Joint.cc
   src/Model.cc
   src/algorithms_double.cc
+  src/instruction_set.cc
   src/Kinematics.cc
   src/Dynamics.cc
   src/Derivatives.cc

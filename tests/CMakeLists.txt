@@ -20,6 +20,31 @@ sinew_add_test(test_core_autodiff core/test_autodiff.cc core/test_derivatives.cc
 sinew_add_test(test_core_threads core/test_threads.cc)
 find_package(Threads REQUIRED)
 target_link_libraries(test_core_threads PRIVATE Threads::Threads)
+sinew_add_test(test_core_instruction_set core/test_instruction_set.cc)
+
+# SINEW_INSTRUCTION_SET picks the path at load; an unknown value is reported
+# and the CPU's best path is used.
+foreach(_choice baseline avx2-fma bogus)
+  add_test(NAME instruction_set_environment_${_choice}
+           COMMAND test_core_instruction_set --gtest_filter=InstructionSet.EnvironmentSelects*)
+  set(_expected ${_choice})
+  if(_choice STREQUAL "bogus" OR _choice STREQUAL "avx2-fma")
+    set(_expected best)  # avx2-fma where the library and CPU have it
+  endif()
+  set_tests_properties(instruction_set_environment_${_choice} PROPERTIES ENVIRONMENT
+    "SINEW_INSTRUCTION_SET=${_choice};SINEW_TEST_EXPECTED_INSTRUCTION_SET=${_expected}")
+endforeach()
+set_tests_properties(instruction_set_environment_bogus PROPERTIES
+  PASS_REGULAR_EXPRESSION "is not one of baseline, avx2-fma; using .*\\[  PASSED  \\] 1 test")
+
+# The default run takes the CPU's best path; the core suites run again on the
+# baseline path, the one a CPU without AVX2 or FMA takes.
+foreach(_suite test_core_math test_core_dynamics test_core_errors test_core_constraints
+               test_core_autodiff test_core_threads)
+  add_test(NAME ${_suite}_baseline_path COMMAND ${_suite})
+  set_tests_properties(${_suite}_baseline_path PROPERTIES ENVIRONMENT
+    "SINEW_INSTRUCTION_SET=baseline")
+endforeach()
 
 # Counts heap allocations with a replaced malloc; its own executable, not
 # built with the sanitizers (they replace malloc themselves).

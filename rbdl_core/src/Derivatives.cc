@@ -34,6 +34,7 @@
 #include "rbdl/Dynamics.h"
 #include "rbdl/rbdl_errors.h"
 #include "rbdl/rbdl_mathutils.h"
+#include "instruction_set_dispatch.h"
 #include "rbdl/tpl/DynamicsTpl.h"
 
 namespace RigidBodyDynamics {
@@ -296,13 +297,47 @@ void inverseDynamicsDerivatives(const Model& model, Data& data, const VectorNd& 
   assembleDerivatives(model, data, dtau_dq, dtau_dqdot);
 }
 
+void checkedInverseDynamicsDerivatives(const Model& model, Data& data, const VectorNd& Q,
+                                       const VectorNd& QDot, const VectorNd& QDDot,
+                                       MatrixNd& dtau_dq, MatrixNd& dtau_dqdot,
+                                       const std::vector<SpatialVector>* f_ext) {
+  checkInputs("InverseDynamicsDerivatives", model, Q, QDot, QDDot, "QDDot", f_ext);
+  inverseDynamicsDerivatives(model, data, Q, QDot, QDDot, dtau_dq, dtau_dqdot, f_ext, false);
+}
+
+void checkedForwardDynamicsDerivatives(const Model& model, Data& data, const VectorNd& Q,
+                                       const VectorNd& QDot, const VectorNd& Tau, VectorNd& QDDot,
+                                       MatrixNd& dqddot_dq, MatrixNd& dqddot_dqdot,
+                                       MatrixNd& dqddot_dtau,
+                                       const std::vector<SpatialVector>* f_ext) {
+  checkInputs("ForwardDynamicsDerivatives", model, Q, QDot, Tau, "Tau", f_ext);
+  const Eigen::Index n = model.qdot_size;
+  if (QDDot.size() != n) QDDot.resize(n);
+  resizeIfNeeded(dqddot_dtau, n);
+  // H qddot = tau - C(q, qdot) (Featherstone eq. 6.1), solved with the H^-1 the
+  // derivatives need anyway: CRBA and C cost less than a separate ABA.
+  Data::DerivativeWork& w = data.derivative_work;
+  MatrixNd& H = w.H;
+  Internal::nonlinearEffects<double>(model, data, Q, QDot, w.rhs, f_ext);
+  w.rhs = Tau - w.rhs;
+  H.setZero();
+  Internal::compositeRigidBodyAlgorithm<double>(model, data, Q, H, false);
+  Internal::factorizeLTLTransposed("ForwardDynamicsDerivatives", model, H);
+  inverseFromFactor(model, H, dqddot_dtau);
+  QDDot.noalias() = dqddot_dtau * w.rhs;
+  // d qddot = H^-1 (d tau - dRNEA|qddot).
+  inverseDynamicsDerivatives(model, data, Q, QDot, QDDot, H, w.dtau_dqdot, f_ext, true);
+  multiplyByNegatedInverse(dqddot_dtau, H, dqddot_dq);
+  multiplyByNegatedInverse(dqddot_dtau, w.dtau_dqdot, dqddot_dqdot);
+}
+
 }  // namespace
 
 void InverseDynamicsDerivatives(const Model& model, Data& data, const VectorNd& Q,
                                 const VectorNd& QDot, const VectorNd& QDDot, MatrixNd& dtau_dq,
                                 MatrixNd& dtau_dqdot, const std::vector<SpatialVector>* f_ext) {
-  checkInputs("InverseDynamicsDerivatives", model, Q, QDot, QDDot, "QDDot", f_ext);
-  inverseDynamicsDerivatives(model, data, Q, QDot, QDDot, dtau_dq, dtau_dqdot, f_ext, false);
+  Internal::dispatch<&checkedInverseDynamicsDerivatives>(model, data, Q, QDot, QDDot, dtau_dq,
+                                                         dtau_dqdot, f_ext);
 }
 
 void InverseDynamicsDerivatives(Model& model, const VectorNd& Q, const VectorNd& QDot,
@@ -316,25 +351,8 @@ void ForwardDynamicsDerivatives(const Model& model, Data& data, const VectorNd& 
                                 const VectorNd& QDot, const VectorNd& Tau, VectorNd& QDDot,
                                 MatrixNd& dqddot_dq, MatrixNd& dqddot_dqdot, MatrixNd& dqddot_dtau,
                                 const std::vector<SpatialVector>* f_ext) {
-  checkInputs("ForwardDynamicsDerivatives", model, Q, QDot, Tau, "Tau", f_ext);
-  const Eigen::Index n = model.qdot_size;
-  if (QDDot.size() != n) QDDot.resize(n);
-  resizeIfNeeded(dqddot_dtau, n);
-  // H qddot = tau - C(q, qdot) (Featherstone eq. 6.1), solved with the H^-1 the
-  // derivatives need anyway: CRBA and C cost less than a separate ABA.
-  Data::DerivativeWork& w = data.derivative_work;
-  MatrixNd& H = w.H;
-  NonlinearEffects<double>(model, data, Q, QDot, w.rhs, f_ext);
-  w.rhs = Tau - w.rhs;
-  H.setZero();
-  CompositeRigidBodyAlgorithm<double>(model, data, Q, H, false);
-  Internal::factorizeLTLTransposed("ForwardDynamicsDerivatives", model, H);
-  inverseFromFactor(model, H, dqddot_dtau);
-  QDDot.noalias() = dqddot_dtau * w.rhs;
-  // d qddot = H^-1 (d tau - dRNEA|qddot).
-  inverseDynamicsDerivatives(model, data, Q, QDot, QDDot, H, w.dtau_dqdot, f_ext, true);
-  multiplyByNegatedInverse(dqddot_dtau, H, dqddot_dq);
-  multiplyByNegatedInverse(dqddot_dtau, w.dtau_dqdot, dqddot_dqdot);
+  Internal::dispatch<&checkedForwardDynamicsDerivatives>(
+      model, data, Q, QDot, Tau, QDDot, dqddot_dq, dqddot_dqdot, dqddot_dtau, f_ext);
 }
 
 void ForwardDynamicsDerivatives(Model& model, const VectorNd& Q, const VectorNd& QDot,

@@ -2,6 +2,7 @@
 // This is the one unit that compiles the heavy template code, so users and
 // the rest of the library do not pay for it.
 #include "rbdl/tpl/DynamicsTpl.h"
+#include "instruction_set_dispatch.h"
 #include "rbdl/tpl/KinematicsTpl.h"
 
 namespace RigidBodyDynamics {
@@ -15,6 +16,45 @@ SINEW_KINEMATICS_INSTANTIATE(, double)
 SINEW_DYNAMICS_INSTANTIATE(, double)
 
 namespace Internal {
+
+using Math::MatrixNd;
+using Math::SpatialVector;
+using Math::VectorNd;
+
+// The double forms the public templates call (rbdl/tpl/DynamicsTpl.h), each
+// on the selected instruction set.
+void inverseDynamics(const Model& model, Data& data, const VectorNd& Q, const VectorNd& QDot,
+                     const VectorNd& QDDot, VectorNd& Tau,
+                     const std::vector<SpatialVector>* f_ext) {
+  dispatch<&inverseDynamics<double> >(model, data, Q, QDot, QDDot, Tau, f_ext);
+}
+
+void nonlinearEffects(const Model& model, Data& data, const VectorNd& Q, const VectorNd& QDot,
+                      VectorNd& Tau, const std::vector<SpatialVector>* f_ext) {
+  dispatch<&nonlinearEffects<double> >(model, data, Q, QDot, Tau, f_ext);
+}
+
+void compositeRigidBodyAlgorithm(const Model& model, Data& data, const VectorNd& Q, MatrixNd& H,
+                                 bool update_kinematics) {
+  dispatch<&compositeRigidBodyAlgorithm<double> >(model, data, Q, H, update_kinematics);
+}
+
+void forwardDynamicsUnchecked(const Model& model, Data& data, const VectorNd& Q,
+                              const VectorNd& QDot, const VectorNd& Tau, VectorNd& QDDot,
+                              const std::vector<SpatialVector>* f_ext) {
+  dispatch<&forwardDynamicsUnchecked<double> >(model, data, Q, QDot, Tau, QDDot, f_ext);
+}
+
+void forwardDynamics(const Model& model, Data& data, const VectorNd& Q, const VectorNd& QDot,
+                     const VectorNd& Tau, VectorNd& QDDot,
+                     const std::vector<SpatialVector>* f_ext) {
+  dispatch<&forwardDynamics<double> >(model, data, Q, QDot, Tau, QDDot, f_ext);
+}
+
+void calcMInvTimesTau(const Model& model, Data& data, const VectorNd& Q, const VectorNd& Tau,
+                      VectorNd& QDDot, bool update_kinematics) {
+  dispatch<&calcMInvTimesTau<double> >(model, data, Q, Tau, QDDot, update_kinematics);
+}
 
 void throwCustomJointNeedsModelData(const Model& model, unsigned int i) {
   throw Errors::RBDLMissingImplementationError(

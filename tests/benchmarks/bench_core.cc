@@ -312,6 +312,20 @@ void reportConstrainedSolvers() {
   }
 }
 
+/// The four shared URDF models that load (fixture names), else the planar
+/// human built by hand.
+std::vector<std::string> reportModelNames() {
+  std::vector<std::string> names;
+#ifdef SINEW_BENCH_URDF
+  for (const char* robot : {"panda", "planar_human12", "solo12", "anymal_c"}) {
+    Model probe;
+    if (loadSharedModel(robot, probe)) names.push_back(std::string("urdf:") + robot);
+  }
+#endif
+  if (names.empty()) names.push_back("planar_human12");
+  return names;
+}
+
 /// Checked vs unchecked ABA on the planar human, interleaved rounds, median
 /// of the per-round ratio.
 void reportCheckOverhead() {
@@ -346,14 +360,7 @@ void reportCheckOverhead() {
 /// the same model, interleaved rounds of thread CPU time, median of the
 /// per-round ratio.
 void reportRbdlFormOverhead() {
-  std::vector<std::string> names;
-#ifdef SINEW_BENCH_URDF
-  for (const char* robot : {"panda", "planar_human12", "solo12", "anymal_c"}) {
-    Model probe;
-    if (loadSharedModel(robot, probe)) names.push_back(std::string("urdf:") + robot);
-  }
-#endif
-  if (names.empty()) names.push_back("planar_human12");
+  const std::vector<std::string> names = reportModelNames();
   const char* algorithm_names[3] = {"ABA", "RNEA", "CRBA"};
   std::cout << "RBDL form / Data form time (median of 15 interleaved rounds of 5000 calls):"
             << std::endl;
@@ -412,8 +419,9 @@ void reportPeerMethodTimes() {
   const Algorithm algorithms[3] = {kABA, kRNEA, kCRBA};
   const char* algorithm_names[3] = {"ABA", "RNEA", "CRBA"};
   std::cout << "peer method (thread CPU time per call, median of 15 sweeps of 1000 states, best of "
-               "10 rounds), ns: Sinew | RBDL 3.3.1 | Pinocchio 3.7 | Sinew / faster peer"
-            << std::endl;
+               "10 rounds), ns: Sinew | RBDL 3.3.1 | Pinocchio 3.7 | Sinew / faster peer; "
+               "instruction set "
+            << GetInstructionSetName(GetInstructionSet()) << std::endl;
   for (const PeerFigures& peer : peers) {
     Model probe;
     if (!loadSharedModel(peer.robot, probe)) continue;
@@ -441,10 +449,52 @@ void reportPeerMethodTimes() {
 #endif
 }
 
+/// Baseline-path time / AVX2 + FMA-path time of ABA, RNEA, CRBA and the two
+/// derivatives on each model: median of 15 interleaved rounds of 1000 calls.
+void reportInstructionSetSpeedup() {
+  if (!IsInstructionSetAvailable(InstructionSet::Avx2Fma)) {
+    std::cout << "instruction sets: only the baseline path (no AVX2 + FMA path in this build or "
+                 "CPU)"
+              << std::endl;
+    return;
+  }
+  const std::vector<std::string> names = reportModelNames();
+  const Algorithm algorithms[5] = {kABA, kRNEA, kCRBA, kRNEADerivatives, kABADerivatives};
+  const char* algorithm_names[5] = {"ABA", "RNEA", "CRBA", "RNEA-D", "ABA-D"};
+  const InstructionSet selected = GetInstructionSet();
+  std::cout << "baseline / avx2-fma time (median of 15 interleaved rounds of 1000 calls):"
+            << std::endl;
+  for (const std::string& name : names) {
+    Fixture& f = fixture(name);
+    std::cout << "  " << name << ":";
+    for (int a = 0; a < 5; ++a) {
+      std::vector<double> ratios;
+      for (int round = 0; round < 15; ++round) {
+        double t[2];
+        for (int path = 0; path < 2; ++path) {
+          SetInstructionSet(path == 0 ? InstructionSet::Baseline : InstructionSet::Avx2Fma);
+          const double start = threadSeconds();
+          for (size_t i = 0; i < f.q.size(); ++i)
+            callAlgorithm(f, algorithms[a], i);
+          t[path] = threadSeconds() - start;
+        }
+        ratios.push_back(t[0] / t[1]);
+      }
+      std::sort(ratios.begin(), ratios.end());
+      std::cout << " " << algorithm_names[a] << " " << std::setprecision(3)
+                << ratios[ratios.size() / 2];
+    }
+    std::cout << std::setprecision(6) << std::endl;
+  }
+  SetInstructionSet(selected);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   registerAll();
+  const char* instruction_set = GetInstructionSetName(GetInstructionSet());
+  benchmark::AddCustomContext("sinew_instruction_set", instruction_set);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
@@ -452,6 +502,7 @@ int main(int argc, char** argv) {
   reportCheckOverhead();
   reportRbdlFormOverhead();
   reportPeerMethodTimes();
+  reportInstructionSetSpeedup();
   reportConstrainedSolvers();
   return 0;
 }

@@ -160,6 +160,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::cout << "sinew-callgrind-driver: " << argv[2] << " on " << path << " (nq " << model.q_size
-            << ", nv " << n << "), " << calls << " calls, checksum " << checksum << "\n";
+            << ", nv " << n << "), " << calls << " calls, checksum " << checksum
+            << ", instruction set " << GetInstructionSetName(GetInstructionSet()) << "\n";
   return 0;
 }

@@ -221,6 +221,31 @@ inline std::vector<std::pair<std::string, Model> > testModels() {
   return models;
 }
 
+/// max |value - reference| / (1 + max |reference|).
+inline double relativeError(const MatrixNd& value, const MatrixNd& reference) {
+  return (value - reference).cwiseAbs().maxCoeff() / (1. + reference.cwiseAbs().maxCoeff());
+}
+
+/// Trees of every joint kind with a constant motion subspace and without a
+/// quaternion (those need the tangent-space check of test_derivatives.cc).
+inline std::vector<std::pair<std::string, Model> > coordinateModels() {
+  std::vector<std::pair<std::string, Model> > models;
+  TreeOptions options;
+  options.kinds = {JointKind::RevoluteX,      JointKind::RevoluteY, JointKind::RevoluteZ,
+                   JointKind::Revolute,       JointKind::Prismatic, JointKind::Emulated2,
+                   JointKind::TranslationXYZ, JointKind::Emulated3, JointKind::Emulated6,
+                   JointKind::Fixed};
+  for (unsigned int s = 1; s <= 3; ++s) {
+    options.bodies = 9;
+    options.branched = true;
+    models.emplace_back("tree_seed" + std::to_string(s), randomTree(300 + s, options));
+    options.branched = false;
+    options.bodies = 6;
+    models.emplace_back("chain_seed" + std::to_string(s), randomTree(400 + s, options));
+  }
+  return models;
+}
+
 /// A revolute joint about `axis` through RBDL's CustomJoint contract: it takes
 /// the general code paths of every algorithm, the reference of the fast paths.
 struct CustomAxisRevolute : public CustomJoint {

@@ -1,5 +1,10 @@
 // Spatial algebra, quaternions and math utilities against their 6x6 matrix
 // definitions (Featherstone chapter 2).
+#include <rbdl/tpl/SinCos.h>
+
+#include <algorithm>
+#include <limits>
+
 #include "test_helpers.h"
 
 using namespace sinew_test;
@@ -189,6 +194,64 @@ TEST(Quaternion, ConventionsMatchJointsAndMatrices) {
   EXPECT_TRUE(Near(Quaternion::fromGLRotate(90., 0., 0., 1.),
                    Quaternion::fromAxisAngle(Vector3d(0., 0., 1.), M_PI / 2), 1e-15));
   EXPECT_TRUE(Near(Quaternion(0, 0, 0, 1).conjugate(), Quaternion(0, 0, 0, 1), 0.));
+}
+
+using SinCosFunction = void (*)(double, double&, double&);
+
+void sinCosBaseline(double x, double& s, double& c) {
+  Internal::sinCos(x, s, c);
+}
+
+#if defined(__x86_64__) && !defined(__AVX2__) && (defined(__GNUC__) || defined(__clang__))
+// As the library's AVX2 + FMA path compiles it: the polynomials contract to FMAs.
+__attribute__((target("avx2,fma"), flatten)) void sinCosAvx2Fma(double x, double& s, double& c) {
+  Internal::sinCos(x, s, c);
+}
+#endif
+
+std::vector<SinCosFunction> sinCosVariants() {
+  std::vector<SinCosFunction> variants{sinCosBaseline};
+#if defined(__x86_64__) && !defined(__AVX2__) && (defined(__GNUC__) || defined(__clang__))
+  if (IsInstructionSetAvailable(InstructionSet::Avx2Fma)) variants.push_back(sinCosAvx2Fma);
+#endif
+  return variants;
+}
+
+// The joint angles' sine and cosine (rbdl/tpl/SinCos.h) against the C
+// library's: 2 eps relative, with an absolute floor of 2 eps 1e-6 near the
+// zeros; compiled for the baseline and, where the CPU has it, AVX2 + FMA.
+TEST(SinCos, AgreesWithTheCLibraryToTwoUnitsInTheLastPlace) {
+  for (SinCosFunction sinCos : sinCosVariants()) {
+    auto expectClose = [sinCos](double x) {
+      double s = 0.0, c = 0.0;
+      sinCos(x, s, c);
+      const double eps = std::numeric_limits<double>::epsilon();
+      EXPECT_LE(std::abs(s - std::sin(x)), 2 * eps * std::max(std::abs(std::sin(x)), 1e-6))
+          << "sin at x = " << x;
+      EXPECT_LE(std::abs(c - std::cos(x)), 2 * eps * std::max(std::abs(std::cos(x)), 1e-6))
+          << "cos at x = " << x;
+    };
+    std::mt19937 rng(3);
+    for (double range : {1.0, 10.0, 1e3, 1e5})
+      for (int i = 0; i < 20000; ++i)
+        expectClose(uniform(rng, -range, range));
+    // The quadrant boundaries, where the reduction cancels most.
+    for (int k = -70000; k <= 70000; k += 7)
+      for (double offset : {0.0, 1e-13, -1e-9, 0.3})
+        expectClose(k * (M_PI / 2) + offset);
+    for (double x : {0.0, -0.0, 1e-310, 1e-20, M_PI / 4, 1e5, -1e5})
+      expectClose(x);
+    // Beyond |x| = 1e5 and for NaN the C library's own values.
+    for (double x : {1e5 + 1, -3e7, 1e300}) {
+      double s = 0.0, c = 0.0;
+      sinCos(x, s, c);
+      EXPECT_EQ(s, std::sin(x));
+      EXPECT_EQ(c, std::cos(x));
+    }
+    double s = 0.0, c = 0.0;
+    sinCos(std::numeric_limits<double>::quiet_NaN(), s, c);
+    EXPECT_TRUE(std::isnan(s) && std::isnan(c));
+  }
 }
 
 }  // namespace

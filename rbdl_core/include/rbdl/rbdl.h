@@ -17,6 +17,7 @@
 #include "rbdl/Kinematics.h"
 #include "rbdl/Constraints.h"
 #include "rbdl/rbdl_utils.h"
+#include "rbdl/InstructionSet.h"
 
 /// RBDL_API_VERSION of the compiled library, (major << 16) + (minor << 8) + patch.
 RBDL_DLLAPI int rbdl_get_api_version();

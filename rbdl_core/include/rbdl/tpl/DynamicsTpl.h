@@ -190,10 +190,9 @@ void abaBackwardForward(const char* function, const Model& model, DataTpl<T>& da
   }
 }
 
-}  // namespace Internal
-
+/// InverseDynamics with its argument checks (RNEA, Featherstone Table 5.1).
 template <typename T>
-void InverseDynamics(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
+void inverseDynamics(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                      const Math::VectorNTpl<T>& QDot, const Math::VectorNTpl<T>& QDDot,
                      Math::VectorNTpl<T>& Tau,
                      const std::vector<Math::SpatialVectorTpl<T> >* f_ext) {
@@ -207,8 +206,9 @@ void InverseDynamics(const Model& model, DataTpl<T>& data, const Math::VectorNTp
   Internal::rneaBackwardPass(model, data, Tau);
 }
 
+/// NonlinearEffects with its argument checks: the RNEA with QDDot = 0.
 template <typename T>
-void NonlinearEffects(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
+void nonlinearEffects(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                       const Math::VectorNTpl<T>& QDot, Math::VectorNTpl<T>& Tau,
                       const std::vector<Math::SpatialVectorTpl<T> >* f_ext) {
   const char* fn = "NonlinearEffects";
@@ -219,8 +219,6 @@ void NonlinearEffects(const Model& model, DataTpl<T>& data, const Math::VectorNT
   Internal::rneaForwardPass<T>(model, data, Q, QDot, nullptr, f_ext);
   Internal::rneaBackwardPass(model, data, Tau);
 }
-
-namespace Internal {
 
 /// Column(s) q_index.. of data.S_base: the motion subspace of joint i in base
 /// coordinates, X_base^-1 S_i. A rotation about +-e_k becomes +-[w; r x w]
@@ -267,16 +265,15 @@ inline void writeBaseMotionSubspace(const Model& model, DataTpl<T>& data, unsign
 template <typename T>
 inline T dotBaseColumn(const T* s, const Math::SpatialVectorTpl<T>& F) {
   if constexpr (std::is_floating_point<T>::value) {
-    return (s[0] * F[0] + s[1] * F[1]) + (s[2] * F[2] + s[3] * F[3]) + (s[4] * F[4] + s[5] * F[5]);
+    return (s[0] * F[0] + s[1] * F[1] + s[2] * F[2]) + (s[3] * F[3] + s[4] * F[4] + s[5] * F[5]);
   } else {
     return Eigen::Map<const Eigen::Matrix<T, 6, 1> >(s).dot(F);
   }
 }
 
-}  // namespace Internal
-
+/// CompositeRigidBodyAlgorithm with its argument checks.
 template <typename T>
-void CompositeRigidBodyAlgorithm(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
+void compositeRigidBodyAlgorithm(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                                  Math::MatrixNTpl<T>& H, bool update_kinematics) {
   const char* fn = "CompositeRigidBodyAlgorithm";
   Internal::checkMatrixSize(fn, "H", H, model.qdot_size, model.qdot_size,
@@ -315,8 +312,6 @@ void CompositeRigidBodyAlgorithm(const Model& model, DataTpl<T>& data, const Mat
   }
 }
 
-namespace Internal {
-
 /// ABA without the argument checks (Featherstone Table 7.1); ForwardDynamics
 /// is this plus the checks. Exposed for the benchmark of the checks' cost.
 template <typename T>
@@ -337,10 +332,9 @@ void forwardDynamicsUnchecked(const Model& model, DataTpl<T>& data, const Math::
   abaBackwardForward("ForwardDynamics", model, data, Tau, QDDot, true);
 }
 
-}  // namespace Internal
-
+/// ForwardDynamics: the argument checks, then forwardDynamicsUnchecked.
 template <typename T>
-void ForwardDynamics(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
+void forwardDynamics(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                      const Math::VectorNTpl<T>& QDot, const Math::VectorNTpl<T>& Tau,
                      Math::VectorNTpl<T>& QDDot,
                      const std::vector<Math::SpatialVectorTpl<T> >* f_ext) {
@@ -350,11 +344,13 @@ void ForwardDynamics(const Model& model, DataTpl<T>& data, const Math::VectorNTp
   Internal::checkQDot(fn, model, Tau, "Tau");
   Internal::checkVectorSize(fn, "QDDot", QDDot, model.qdot_size, "model.qdot_size");
   Internal::checkExternalForces(fn, model, f_ext);
-  Internal::forwardDynamicsUnchecked(model, data, Q, QDot, Tau, QDDot, f_ext);
+  forwardDynamicsUnchecked<T>(model, data, Q, QDot, Tau, QDDot, f_ext);
 }
 
+/// CalcMInvTimesTau with its argument checks (ABA's passes with QDot = 0
+/// and no gravity).
 template <typename T>
-void CalcMInvTimesTau(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
+void calcMInvTimesTau(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                       const Math::VectorNTpl<T>& Tau, Math::VectorNTpl<T>& QDDot,
                       bool update_kinematics) {
   const char* fn = "CalcMInvTimesTau";
@@ -371,6 +367,73 @@ void CalcMInvTimesTau(const Model& model, DataTpl<T>& data, const Math::VectorNT
     data.pA[i].setZero();
   }
   Internal::abaBackwardForward(fn, model, data, Tau, QDDot, false);
+}
+
+// The double forms: overloads the public templates resolve to for double.
+// Defined in src/algorithms_double.cc, where each is compiled once for the
+// library's flags and once for AVX2 + FMA, picked per call by
+// GetInstructionSet (rbdl/InstructionSet.h). Inside the library the bodies
+// call each other with explicit template arguments, so a compiled path stays
+// on its instruction set.
+RBDL_DLLAPI void inverseDynamics(const Model& model, DataTpl<double>& data, const Math::VectorNd& Q,
+                                 const Math::VectorNd& QDot, const Math::VectorNd& QDDot,
+                                 Math::VectorNd& Tau,
+                                 const std::vector<Math::SpatialVector>* f_ext);
+RBDL_DLLAPI void nonlinearEffects(const Model& model, DataTpl<double>& data,
+                                  const Math::VectorNd& Q, const Math::VectorNd& QDot,
+                                  Math::VectorNd& Tau,
+                                  const std::vector<Math::SpatialVector>* f_ext);
+RBDL_DLLAPI void compositeRigidBodyAlgorithm(const Model& model, DataTpl<double>& data,
+                                             const Math::VectorNd& Q, Math::MatrixNd& H,
+                                             bool update_kinematics);
+RBDL_DLLAPI void forwardDynamicsUnchecked(const Model& model, DataTpl<double>& data,
+                                          const Math::VectorNd& Q, const Math::VectorNd& QDot,
+                                          const Math::VectorNd& Tau, Math::VectorNd& QDDot,
+                                          const std::vector<Math::SpatialVector>* f_ext);
+RBDL_DLLAPI void forwardDynamics(const Model& model, DataTpl<double>& data, const Math::VectorNd& Q,
+                                 const Math::VectorNd& QDot, const Math::VectorNd& Tau,
+                                 Math::VectorNd& QDDot,
+                                 const std::vector<Math::SpatialVector>* f_ext);
+RBDL_DLLAPI void calcMInvTimesTau(const Model& model, DataTpl<double>& data,
+                                  const Math::VectorNd& Q, const Math::VectorNd& Tau,
+                                  Math::VectorNd& QDDot, bool update_kinematics);
+
+}  // namespace Internal
+
+template <typename T>
+void InverseDynamics(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
+                     const Math::VectorNTpl<T>& QDot, const Math::VectorNTpl<T>& QDDot,
+                     Math::VectorNTpl<T>& Tau,
+                     const std::vector<Math::SpatialVectorTpl<T> >* f_ext) {
+  Internal::inverseDynamics(model, data, Q, QDot, QDDot, Tau, f_ext);
+}
+
+template <typename T>
+void NonlinearEffects(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
+                      const Math::VectorNTpl<T>& QDot, Math::VectorNTpl<T>& Tau,
+                      const std::vector<Math::SpatialVectorTpl<T> >* f_ext) {
+  Internal::nonlinearEffects(model, data, Q, QDot, Tau, f_ext);
+}
+
+template <typename T>
+void CompositeRigidBodyAlgorithm(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
+                                 Math::MatrixNTpl<T>& H, bool update_kinematics) {
+  Internal::compositeRigidBodyAlgorithm(model, data, Q, H, update_kinematics);
+}
+
+template <typename T>
+void ForwardDynamics(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
+                     const Math::VectorNTpl<T>& QDot, const Math::VectorNTpl<T>& Tau,
+                     Math::VectorNTpl<T>& QDDot,
+                     const std::vector<Math::SpatialVectorTpl<T> >* f_ext) {
+  Internal::forwardDynamics(model, data, Q, QDot, Tau, QDDot, f_ext);
+}
+
+template <typename T>
+void CalcMInvTimesTau(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
+                      const Math::VectorNTpl<T>& Tau, Math::VectorNTpl<T>& QDDot,
+                      bool update_kinematics) {
+  Internal::calcMInvTimesTau(model, data, Q, Tau, QDDot, update_kinematics);
 }
 
 }  // namespace RigidBodyDynamics

@@ -6,6 +6,7 @@
 #define RBDL_TPL_JOINT_H
 
 #include "rbdl/tpl/Common.h"
+#include "rbdl/tpl/SinCos.h"
 
 namespace RigidBodyDynamics {
 
@@ -110,10 +111,10 @@ EIGEN_ALWAYS_INLINE void jcalcCoordinateRotation(const Model& model, DataTpl<T>&
                                                  const Math::VectorNTpl<T>* qdot) {
   const unsigned int qi = model.mJoints[i].q_index;
   const int axis = unit_axis.index;
-  using std::cos;
-  using std::sin;
+  T s, c;
+  sinCos(q[qi], s, c);
   // A rotation about -e_k by q is one about e_k by -q.
-  const T s = T(unit_axis.sign) * sin(q[qi]), c = cos(q[qi]);
+  s = T(unit_axis.sign) * s;
   // E = R_axis(q) (Featherstone eq. 2.19): identity on `axis`, a plane
   // rotation on the other two, so X_J X_T needs only 12 products of E.
   const int b = nextAxis(axis), d = nextAxis(b);
