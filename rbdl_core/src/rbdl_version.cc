@@ -27,6 +27,8 @@ void rbdl_check_api_version(int version) {
 void rbdl_print_version() {
   std::cout << "Sinew " << SINEW_VERSION_STRING << ", RBDL API version "
             << ((RBDL_API_VERSION & 0xff0000) >> 16) << "." << ((RBDL_API_VERSION & 0xff00) >> 8)
-            << "." << (RBDL_API_VERSION & 0xff) << " (build type " << RBDL_BUILD_TYPE << ")"
-            << std::endl;
+            << "." << (RBDL_API_VERSION & 0xff) << " (build type " << RBDL_BUILD_TYPE
+            << ", instruction set "
+            << RigidBodyDynamics::GetInstructionSetName(RigidBodyDynamics::GetInstructionSet())
+            << ")" << std::endl;
 }

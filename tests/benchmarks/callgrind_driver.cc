@@ -5,10 +5,12 @@
 // runs it for every model and algorithm.
 //   sinew-callgrind-driver <model.urdf> <algorithm> <calls> [--floating-base] [--lock-prismatic]
 // algorithm: ABA, RNEA, CRBA, RNEADerivatives, ABADerivatives (Data form) or
-// ABA-rbdl, RNEA-rbdl, CRBA-rbdl (RBDL form, state inside the Model). --lock-prismatic turns every
+// ABA-rbdl, RNEA-rbdl, CRBA-rbdl (RBDL form, state inside the Model), or ABA-unchecked (ABA
+// without its argument checks, for their cost). --lock-prismatic turns every
 // prismatic joint into a fixed one (the panda's fingers, as in ../shared/README.md).
 #include <rbdl/addons/urdfreader/urdfreader.h>
 #include <rbdl/rbdl.h>
+#include <rbdl/tpl/DynamicsTpl.h>
 #include <valgrind/callgrind.h>
 
 #include "random_states.h"
@@ -27,15 +29,16 @@ using namespace RigidBodyDynamics::Math;
 namespace {
 
 int usage(const char* message) {
-  std::cerr << "sinew-callgrind-driver: " << message << "\n"
-            << "usage: sinew-callgrind-driver <model.urdf> <algorithm> <calls> [--floating-base] "
-               "[--lock-prismatic]\n"
-               "  algorithm: ABA, RNEA, CRBA, RNEADerivatives, ABADerivatives, ABA-rbdl, RNEA-rbdl "
-               "or CRBA-rbdl\n";
+  std::cerr
+      << "sinew-callgrind-driver: " << message << "\n"
+      << "usage: sinew-callgrind-driver <model.urdf> <algorithm> <calls> [--floating-base] "
+         "[--lock-prismatic]\n"
+         "  algorithm: ABA, RNEA, CRBA, RNEADerivatives, ABADerivatives, ABA-rbdl, RNEA-rbdl, "
+         "CRBA-rbdl or ABA-unchecked\n";
   return 2;
 }
 
-enum class Algorithm { kABA, kRNEA, kCRBA, kRNEADerivatives, kABADerivatives };
+enum class Algorithm { kABA, kABAUnchecked, kRNEA, kCRBA, kRNEADerivatives, kABADerivatives };
 
 }  // namespace
 
@@ -70,6 +73,8 @@ int main(int argc, char** argv) {
     algorithm = Algorithm::kRNEA;
   else if (algorithm_name == "CRBA")
     algorithm = Algorithm::kCRBA;
+  else if (algorithm_name == "ABA-unchecked")
+    algorithm = Algorithm::kABAUnchecked;
   else if (algorithm_name == "RNEADerivatives" && !rbdl_form)
     algorithm = Algorithm::kRNEADerivatives;
   else if (algorithm_name == "ABADerivatives" && !rbdl_form)
@@ -118,6 +123,10 @@ int main(int argc, char** argv) {
           ForwardDynamics(model, q[i], qd[i], tau[i], out);
         else
           ForwardDynamics(model, data, q[i], qd[i], tau[i], out);
+        checksum += out[0];
+        break;
+      case Algorithm::kABAUnchecked:  // ABA without its argument checks
+        Internal::forwardDynamicsUnchecked(model, data, q[i], qd[i], tau[i], out, nullptr);
         checksum += out[0];
         break;
       case Algorithm::kRNEA:
