@@ -68,8 +68,8 @@ void SetInstructionSet(InstructionSet set) {
         std::string("SetInstructionSet: the ") + GetInstructionSetName(set) +
         " path is not available (" +
         (SINEW_HAS_AVX2_FMA_PATH ? "this CPU lacks AVX2 or FMA"
-                                 : "the library was built without it: not x86-64, or its "
-                                   "flags already include AVX2") +
+                                 : "the library was built without it: not x86-64, its flags "
+                                   "already include AVX2, or a sanitizer build") +
         ")");
   Internal::selected_instruction_set.store(static_cast<int>(set), std::memory_order_relaxed);
 }

@@ -8,9 +8,28 @@
 
 #include "rbdl/InstructionSet.h"
 
+// Sanitizer builds (SINEW_SANITIZE) neither flatten nor have the AVX2 + FMA
+// path: instrumented, the flattened call trees took GCC more than 16 minutes
+// and 4 GB of memory for algorithms_double.cc alone, and without flattening
+// that path would run mostly baseline code. They check the baseline source.
+#if defined(__SANITIZE_ADDRESS__)
+#define SINEW_SANITIZER_BUILD 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SINEW_SANITIZER_BUILD 1
+#endif
+#endif
+
+#ifdef SINEW_SANITIZER_BUILD
+#define SINEW_FLATTEN
+#else
+#define SINEW_FLATTEN __attribute__((flatten))
+#endif
+
 // The AVX2 + FMA path exists on x86-64 when the library's own flags do not
 // already include AVX2 (SINEW_NATIVE_ARCH on such a machine).
-#if defined(__x86_64__) && !defined(__AVX2__) && (defined(__GNUC__) || defined(__clang__))
+#if defined(__x86_64__) && !defined(__AVX2__) && (defined(__GNUC__) || defined(__clang__)) && \
+    !defined(SINEW_SANITIZER_BUILD)
 #define SINEW_HAS_AVX2_FMA_PATH 1
 #else
 #define SINEW_HAS_AVX2_FMA_PATH 0
@@ -27,13 +46,13 @@ extern std::atomic<int> selected_instruction_set;
 // path's instruction set (a call out of it would run baseline code); it also
 // saves the calls into jcalc and the passes on the baseline path.
 template <auto Fn, typename... Args>
-__attribute__((flatten)) void runBaseline(Args&&... args) {
+SINEW_FLATTEN void runBaseline(Args&&... args) {
   Fn(std::forward<Args>(args)...);
 }
 
 #if SINEW_HAS_AVX2_FMA_PATH
 template <auto Fn, typename... Args>
-__attribute__((target("avx2,fma"), flatten)) void runAvx2Fma(Args&&... args) {
+__attribute__((target("avx2,fma"))) SINEW_FLATTEN void runAvx2Fma(Args&&... args) {
   Fn(std::forward<Args>(args)...);
 }
 #endif
