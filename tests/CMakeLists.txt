@@ -125,6 +125,12 @@ if(TARGET sinew_lift)
     target_link_libraries(test_lift_models PRIVATE Sinew::urdfreader)
     target_compile_definitions(test_lift_models PRIVATE SINEW_TEST_URDFREADER)
   endif()
+  # Validation against the authors' converged solutions (data/authors-solutions).
+  sinew_add_test(test_lift_authors lift/test_authors_solutions.cc)
+  target_link_libraries(test_lift_authors PRIVATE sinew_lift)
+  target_include_directories(test_lift_authors PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+  target_compile_definitions(test_lift_authors PRIVATE
+    SINEW_LIFT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   sinew_add_test(test_lift_analysis lift/test_lift_analysis.cc)
   target_link_libraries(test_lift_analysis PRIVATE sinew_lift)
   target_compile_definitions(test_lift_analysis PRIVATE

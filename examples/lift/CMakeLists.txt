@@ -2,7 +2,7 @@
 # sets, the recorded trial, and the programs lift-analyze and lift-simulate.
 add_library(sinew_lift STATIC
   src/lift_model.cc src/muscles.cc src/urdf_writer.cc src/stoop2.cc src/analysis.cc
-  src/simulation.cc src/output.cc src/lift_ocp.cc src/compact_ocp.cc)
+  src/simulation.cc src/output.cc src/lift_ocp.cc src/compact_ocp.cc src/authors_solution.cc src/validity.cc)
 target_include_directories(sinew_lift PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sinew_lift PUBLIC Sinew::core Sinew::muscle sinew_ocp)
 set_target_properties(sinew_lift PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -19,6 +19,7 @@ TEST(LiftOcp, RowsPerNodeFollowTheSpec) {
   LiftOcpSettings settings;  // 15 / 12 / 15 intervals, 43 nodes
   LiftFormulation authors_code;
   authors_code.lumbar_coupling_in_dynamics = false;
+  authors_code.floor_rows = false;
   const LiftShootingSystem human(Case::HumanOnly, settings.intervals, authors_code);
   ocp::MultipleShootingProblem problem(human, liftPhases(settings));
   ASSERT_EQ(problem.nodeCount(), 43);
@@ -43,18 +44,28 @@ TEST(LiftOcp, RowsPerNodeFollowTheSpec) {
 
   // Default: the coupling is a row of the dynamics; each node requires its
   // torque pair to vanish instead of the velocity row.
-  const LiftShootingSystem coupled(Case::HumanOnly, settings.intervals);
+  LiftFormulation coupled_formulation;
+  coupled_formulation.floor_rows = false;
+  const LiftShootingSystem coupled(Case::HumanOnly, settings.intervals, coupled_formulation);
   for (int node : {0, 5, 15, 20, 27, 42})
     EXPECT_EQ(rows_of(coupled, node), rows(node) + (node == 0 || node == 42 ? 1 : 0)) << node;
-  // §10 items 1-2: the 6 phase-1 constraint velocities (feet, box) at the start,
-  // pelvis and box velocities (6) plus the coupling row at the end.
+  // The default adds the floor rows: 11 human points at every node (ankle up
+  // to the grip point), and the box's 2 bottom corners in phase 3.
+  const LiftShootingSystem valid(Case::HumanOnly, settings.intervals);
+  for (int node : {0, 5, 15, 20, 27, 42})
+    EXPECT_EQ(rows_of(valid, node), rows_of(coupled, node) + 11 + (node >= 27 ? 2 : 0)) << node;
+  // The authors' rows: the 6 phase-1 constraint velocities (feet, box) at the
+  // start, no lumbar coupling there; box z, pelvis x and pitch rates and the
+  // coupling at the end; no hand-force rows at the first node of phase 2.
   LiftFormulation authors_all = authors_code;
   authors_all.authors_boundary_conditions = true;
   const LiftShootingSystem authors(Case::HumanOnly, settings.intervals, authors_all);
-  EXPECT_EQ(rows_of(authors, 0), 15 + 6 + 1 + 4);  // G qdot, coupling row, feet
-  EXPECT_EQ(rows_of(authors, 42), 3 + 6 + 1 + 4 + 2);
+  EXPECT_EQ(rows_of(authors, 0), 15 + 6 + 4);  // G qdot, feet
+  EXPECT_EQ(rows_of(authors, 15), rows(15) - 3);
+  EXPECT_EQ(rows_of(authors, 16), rows(16));
+  EXPECT_EQ(rows_of(authors, 42), 3 + 3 + 1 + 4 + 2);
   const LiftShootingSystem authors_exo(Case::WithExo, settings.intervals, authors_all);
-  EXPECT_EQ(rows_of(authors_exo, 0), 15 + 9 + (6 + 9) + 1 + 4);
+  EXPECT_EQ(rows_of(authors_exo, 0), 15 + 9 + (6 + 9) + 4);
 }
 
 /// The dynamics Jacobian of every phase against central differences at the

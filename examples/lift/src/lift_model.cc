@@ -19,6 +19,7 @@ namespace points {
 const Vector3d heel(-0.074466, 0., -0.098153);
 const Vector3d toe(0.120000, 0., -0.101341);
 const Vector3d grip(0.027311, 0., -0.079027);
+const Vector3d grip_contact(0.027, 0., -0.079);
 const Vector3d proximal_metacarpal(0., 0., -0.020);
 const Vector3d pelvis_strap(-0.019272, 0., 0.050797);
 const Vector3d thigh_strap(-0.019272, 0., -0.365663);
@@ -220,8 +221,10 @@ PhaseConstraints LiftModel::constraints(Phase phase, bool exo_baumgarte,
         static_cast<int>(cs.AddContactConstraint(box, points::box_bottom, ex, "box_bottom_x"));
   }
   if (phase == Phase::Load) {
-    rows.grip_x = static_cast<int>(cs.AddContactConstraint(hand, points::grip, ex, "grip_x"));
-    rows.grip_z = static_cast<int>(cs.AddContactConstraint(hand, points::grip, ez, "grip_z"));
+    rows.grip_x =
+        static_cast<int>(cs.AddContactConstraint(hand, points::grip_contact, ex, "grip_x"));
+    rows.grip_z =
+        static_cast<int>(cs.AddContactConstraint(hand, points::grip_contact, ez, "grip_z"));
     rows.proximal_x = static_cast<int>(
         cs.AddContactConstraint(hand, points::proximal_metacarpal, ex, "proximal_metacarpal_x"));
   }
@@ -401,6 +404,36 @@ std::vector<std::string> LiftModel::coordinateNames() const {
         "ankle", "lumbar1", "lumbar2", "neck", "shoulder", "elbow", "wrist"})
     names.push_back(n);
   return names;
+}
+
+std::vector<LiftModel::NamedPoint> LiftModel::stickFigurePoints() const {
+  using Part = NamedPoint::Part;
+  std::vector<NamedPoint> p = {{"toe", foot, points::toe, Part::Human},
+                               {"heel", foot, points::heel, Part::Human},
+                               {"ankle", foot, Vector3d::Zero(), Part::Human},
+                               {"knee", shank, Vector3d::Zero(), Part::Human},
+                               {"hip", thigh, Vector3d::Zero(), Part::Human},
+                               {"lumbar1", middle_trunk, Vector3d::Zero(), Part::Human},
+                               {"lumbar2", upper_trunk, Vector3d::Zero(), Part::Human},
+                               {"neck", head, Vector3d::Zero(), Part::Human},
+                               {"head", head, Vector3d(0., 0., 0.22), Part::Human},
+                               {"shoulder", upper_arm, Vector3d::Zero(), Part::Human},
+                               {"elbow", lower_arm, Vector3d::Zero(), Part::Human},
+                               {"wrist", hand, Vector3d::Zero(), Part::Human},
+                               {"grip", hand, points::grip, Part::Human},
+                               {"box1", box, Vector3d(-0.125, 0., -0.125), Part::Box},
+                               {"box2", box, Vector3d(0.125, 0., -0.125), Part::Box},
+                               {"box3", box, Vector3d(0.125, 0., 0.225), Part::Box},
+                               {"box4", box, Vector3d(-0.125, 0., 0.225), Part::Box}};
+  if (hasExo())
+    p.insert(p.end(), {{"exo_pelvis", exo_pelvis_module, Vector3d::Zero(), Part::Exo},
+                       {"exo_thigh", exo_thigh_module, Vector3d::Zero(), Part::Exo},
+                       {"exo_trunk", exo_torso_module, Vector3d::Zero(), Part::Exo}});
+  return p;
+}
+
+double LiftModel::floorHeight() const {
+  return kStartPose[1] + points::box_bottom.z();  // box z in the human-only numbering
 }
 
 }  // namespace lift

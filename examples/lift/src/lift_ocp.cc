@@ -103,7 +103,10 @@ double meanActivationCurvature(const std::vector<double>& durations,
 
 LiftShootingSystem::LiftShootingSystem(Case which, const std::array<int, 3>& intervals,
                                        LiftFormulation formulation)
-    : lift_(which), muscles_(lift_), intervals_(intervals), formulation_(formulation) {
+    : lift_(which),
+      muscles_(lift_, formulation.wrist_passive_scale),
+      intervals_(intervals),
+      formulation_(formulation) {
   buildPhases();
   start_pose_ = lift_.startPose();
 }
@@ -111,7 +114,7 @@ LiftShootingSystem::LiftShootingSystem(Case which, const std::array<int, 3>& int
 LiftShootingSystem::LiftShootingSystem(const LiftShootingSystem& other)
     : ocp::ShootingSystem(other),
       lift_(other.lift_.which()),
-      muscles_(lift_),
+      muscles_(lift_, other.formulation_.wrist_passive_scale),
       intervals_(other.intervals_),
       formulation_(other.formulation_),
       start_pose_(other.start_pose_) {
@@ -405,7 +408,10 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
       add(values ? s->q[model_index[k]] : 0., kEventPoses[3][human_only[k]],
           kEventPoses[3][human_only[k]], 1., [&] { return unit(model_index[k]); });
     if (formulation_.authors_boundary_conditions) {
-      for (int j : {c.pelvis_x, c.pelvis_z, c.pelvis_pitch, c.box_x, c.box_z, c.box_pitch})
+      // The rows the authors' solution satisfies at its last node (to 1e-14):
+      // box z, pelvis x and pelvis pitch rates; their box x and pitch rates
+      // (-0.58 m/s, 1.24 rad/s) and pelvis z rate (0.016 m/s) are free.
+      for (int j : {c.box_z, c.pelvis_x, c.pelvis_pitch})
         add(values ? s->qdot[j] : 0., 0., 0., 1., [&] { return unit(n + j); });
     } else {
       for (int j : c.actuatedHumanJoints())
@@ -415,8 +421,11 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
   }
   // (a) path constraints. The lumbar coupling is implied where all velocities
   // are zero, and everywhere when it is a row of the dynamics.
-  const bool at_rest = !formulation_.authors_boundary_conditions && (node.node == 0 || node.last);
-  if (!formulation_.lumbar_coupling_in_dynamics && !at_rest)
+  // The start node never has it: at rest it is implied, and the authors' start
+  // node leaves the joint rates free (their solution starts with qdot_L1 -
+  // qdot_L2 = 1.2 rad/s).
+  const bool at_rest = !formulation_.authors_boundary_conditions && node.last;
+  if (!formulation_.lumbar_coupling_in_dynamics && !at_rest && node.node != 0)
     add(values ? s->qdot[c.lumbar1] - s->qdot[c.lumbar2] : 0., 0., 0., 1., [&] {
       Gradient g = unit(n + c.lumbar1);
       g[n + c.lumbar2] -= 1.;
@@ -463,7 +472,28 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
     add(hip_clearance, kLegClearance, kInf, 0.1,
         [&] { return clearance_gradient(lift_.thigh, Vector3d::Zero(), points::box_top); });
   }
-  if (phase == 1) {
+  if (formulation_.floor_rows) {
+    // Heights above the floor (m) of the stick figure's human points and, in
+    // phase 3, of the box corners; the feet are held by their contacts and the
+    // box by its floor constraints before phase 3.
+    bool first = true;
+    for (const LiftModel::NamedPoint& p : lift_.stickFigurePoints()) {
+      const bool checked =
+          p.part == LiftModel::NamedPoint::Part::Human
+              ? p.body != lift_.foot || p.name == "ankle"
+              : p.part == LiftModel::NamedPoint::Part::Box && phase == 2 && p.point.z() < 0.;
+      if (!checked) continue;
+      const double height =
+          values
+              ? CalcBodyToBaseCoordinates(m, s->q, p.body, p.point, first).z() - lift_.floorHeight()
+              : 0.;
+      first = false;
+      add(height, 0., kInf, 0.1, [&] { return in_q(point_jacobian(p.body, p.point).row(2)); });
+    }
+  }
+  // The authors apply the hand-force rows from the second node of phase 2 on
+  // (at its first node their hand force is not yet vertical, by 18 N).
+  if (phase == 1 && !(phase2_start && formulation_.authors_boundary_conditions)) {
     // Vertical hand force only, growing linearly to the box weight (§7.3).
     const double elapsed = node.time - node.phase_start, duration = node.phase_duration;
     const double ramp = -kBoxWeight * elapsed / duration;

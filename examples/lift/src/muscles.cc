@@ -25,12 +25,13 @@ struct MtgRow {
   double strength_factor;    // on the data set's tau_o (x2 for lumped limbs, x1.2846 hip ext.)
   double tau_override;       // > 0: tau_o instead (neck: 50 N m)
   double omega_factor;       // on the data set's omega_max (x1.5 hip extensor)
-  double passive_scale;      // s_P (1, 0 neck, 0.025 elbow flexor); < 0: fitted, see below
+  double passive_scale;      // s_P (1; 0 neck and wrist; 0.025 elbow flexor); < 0: fitted
   double coordinate_factor;  // c (2 for the lumbar MTGs)
 };
 
 constexpr double kHipExtensorStrength = 1.284634044566721;  // §5.5 step 5
 constexpr double kFitted = -1.;
+constexpr int kWristJoint = 8;
 
 const MtgRow kRows[LiftMuscles::kMtgCount] = {
     {"hip extensor", 0, Gymnast::HipExtension, -1, 1, 2. * kHipExtensorStrength, 0., 1.5, kFitted,
@@ -50,8 +51,9 @@ const MtgRow kRows[LiftMuscles::kMtgCount] = {
     {"shoulder flexor", 6, Gymnast::ShoulderFlexion, -1, -1, 2., 0., 1., 1., 1},
     {"elbow extensor", 7, Gymnast::ElbowExtension, -1, 1, 2., 0., 1., 1., 1},
     {"elbow flexor", 7, Gymnast::ElbowFlexion, -1, -1, 2., 0., 1., 0.025, 1},
-    {"wrist ulnar deviator", 8, Gymnast::WristUlnarDeviation, 1, 1, 2., 0., 1., 1., 1},
-    {"wrist radial deviator", 8, Gymnast::WristRadialDeviation, 1, -1, 2., 0., 1., 1., 1},
+    // The wrist's passive scale is the constructor's (see muscles.h).
+    {"wrist ulnar deviator", 8, Gymnast::WristUlnarDeviation, 1, 1, 2., 0., 1., 0., 1},
+    {"wrist radial deviator", 8, Gymnast::WristRadialDeviation, 1, -1, 2., 0., 1., 0., 1},
 };
 
 // §5.5 step 3: the single-leg hip extensors' passive torque at q_hip = -2.124
@@ -79,7 +81,13 @@ const std::array<const char*, LiftMuscles::kJointCount>& LiftMuscles::jointNames
   return names;
 }
 
-LiftMuscles::LiftMuscles(const LiftModel& model) : dof_count_(model.dofCount()) {
+LiftMuscles::LiftMuscles(const LiftModel& model, double wrist_passive_scale)
+    : dof_count_(model.dofCount()) {
+  if (!(wrist_passive_scale >= 0.) || !std::isfinite(wrist_passive_scale)) {
+    std::ostringstream msg;
+    msg << "LiftMuscles: expected a finite wrist passive scale >= 0, got " << wrist_passive_scale;
+    throw RigidBodyDynamics::Errors::RBDLInvalidParameterError(msg.str());
+  }
   joint_coordinates_ = model.coordinates().actuatedHumanJoints();
   for (const MtgRow& row : kRows) {
     Millard2016TorqueMuscle m(DataSet::Gymnast, subject(), row.gymnast_entry, 0., row.angle_sign,
@@ -87,7 +95,7 @@ LiftMuscles::LiftMuscles(const LiftModel& model) : dof_count_(model.dofCount()) 
     if (row.passive_scale == kFitted)
       m.fitPassiveTorqueScale(kHipPassiveFitAngle, kHipPassiveFitTorque);  // single leg
     else
-      m.setPassiveTorqueScale(row.passive_scale);
+      m.setPassiveTorqueScale(row.joint == kWristJoint ? wrist_passive_scale : row.passive_scale);
     m.setMaximumConcentricJointAngularVelocity(row.omega_factor *
                                                m.getMaximumConcentricJointAngularVelocity());
     m.setMaximumActiveIsometricTorque(

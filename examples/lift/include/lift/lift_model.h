@@ -1,5 +1,5 @@
 // The models of the stoop-lift study (Millard, Sreenivasa & Mombaur 2017;
-// ../shared/spec/lift-model.md): the planar 12-DoF human with lumped limbs
+// docs/lift-model.md): the planar 12-DoF human with lumped limbs
 // (§2), the 15 kg box (§3) and the 9-DoF lower-back exoskeleton (§4),
 // assembled in the coordinate numbering of §1, with the constraint sets of the
 // three phases (§6.2) and the derived force quantities (§6.3, §4.5).
@@ -56,6 +56,11 @@ struct Coordinates {
 /// Body-fixed points of §2.4 and §3 (body coordinates, m; y = 0).
 namespace points {
 extern const Vector3d heel, toe, grip, proximal_metacarpal;      // foot, foot, hand, hand
+/// The hand's point of the phase-2 contact with the handle: the grip point
+/// as the authors' model file rounds it, (0.027, -0.079) m. Their phase-2
+/// hand forces are reproduced only with it (0.3 mm from `grip`, which their
+/// code recomputes from the recorded pick-up pose for the position rows).
+extern const Vector3d grip_contact;
 extern const Vector3d pelvis_strap, thigh_strap, trunk_strap;    // pelvis, thigh, upper trunk
 extern const Vector3d box_com, box_bottom, box_top, box_handle;  // box
 extern const Vector3d torso_module_strap;                        // torso module (§4.3)
@@ -160,6 +165,24 @@ class LiftModel {
 
   /// Names of the coordinates in order (e.g. "hip", "box_x", "exo_hip_motor").
   std::vector<std::string> coordinateNames() const;
+
+  /// A named body-fixed point of the stick figure (body coordinates, m).
+  struct NamedPoint {
+    std::string name;
+    unsigned int body;
+    Vector3d point;
+    /// What the point belongs to: the human, the box or the exoskeleton.
+    enum class Part { Human, Box, Exo } part;
+  };
+  /// The points drawn in the filmstrips and checked against the floor, in
+  /// drawing order: toe, heel, the joint centres from the ankle up, a
+  /// schematic head top, the grip point, the four corners of the box outline
+  /// (§3: bottom rear, bottom front, top front, top rear) and, with the exo,
+  /// the three module origins.
+  std::vector<NamedPoint> stickFigurePoints() const;
+  /// Height of the floor in world z (m): the plane of the box's bottom face as
+  /// it rests on the floor in the recorded start pose (its CoM 0.125 m above).
+  double floorHeight() const;
 
  private:
   void addExo();

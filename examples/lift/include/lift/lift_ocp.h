@@ -31,15 +31,30 @@ struct LiftFormulation {
   /// the node dynamics are exactly the spec's. false: the authors' code, the
   /// coupling as a node constraint only.
   bool lumbar_coupling_in_dynamics = true;
-  /// §10 items 1-2: start with only the phase-1 constraint velocities zero
-  /// (feet, box, exo consistency) instead of all velocities; end with pelvis
-  /// and box velocities zero instead of the nine joint velocities.
+  /// The node rows of the authors' code, as their converged solution shows
+  /// them (docs/lift-study.md, "The authors' formulation"): the start node
+  /// fixes only the phase-1 constraint velocities (feet, box, exo welds)
+  /// instead of all velocities; the hand-force rows of phase 2 start at its
+  /// second node; the end node fixes the box z, pelvis x and pelvis pitch
+  /// rates and the lumbar coupling instead of the nine joint velocities.
   bool authors_boundary_conditions = false;
   /// The node rows of the compact formulation (compact_ocp.h): the start node
   /// fixes only the independent coordinates and rates, and the end node's
   /// joint rates leave out lumbar 2 (it equals lumbar 1); the other start and
   /// end rows would be identities of the reduced coordinates.
   bool reduced_coordinates = false;
+  /// Rows that keep the motion physically possible, beyond the paper: at every
+  /// node each human point of the stick figure (LiftModel::stickFigurePoints,
+  /// feet excluded: their contacts hold them) stays at or above the floor, and
+  /// in phase 3 the box's bottom corners do (in phases 1-2 the box is held on
+  /// the floor by its constraint set). The authors' formulation has none of
+  /// these rows; from the naive guess a gradient solver then lowers the box
+  /// through the floor in phase 3. false: the authors' rows only.
+  bool floor_rows = true;
+  /// s_P of the two wrist MTGs (LiftMuscles). 0, the default, for both cases:
+  /// the authors' human-only solution has no passive wrist torque, their exo
+  /// solution was computed with s_P = 1.
+  double wrist_passive_scale = 0.;
 };
 
 /// The independent coordinates of the compact formulation (indices into q):

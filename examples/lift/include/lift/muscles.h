@@ -44,8 +44,12 @@ class LiftMuscles {
   static constexpr int kJointCount = 9;
 
   /// Builds the MTGs for the coordinates of `model` (§5.2 with the
-  /// adjustments of §5.5 in the authors' order).
-  explicit LiftMuscles(const LiftModel& model);
+  /// adjustments of §5.5 in the authors' order). `wrist_passive_scale` is s_P
+  /// of both wrist MTGs: 0 (no passive wrist torque) reproduces the authors'
+  /// human-only solution, 1 their exo solution (docs/lift-study.md, "The
+  /// authors' formulation"). Throws RBDLInvalidParameterError for a negative
+  /// or non-finite scale.
+  explicit LiftMuscles(const LiftModel& model, double wrist_passive_scale = 0.);
 
   const std::vector<JointMtg>& mtgs() const { return mtgs_; }
   /// Damping coefficient beta (N m s/rad) of joint j in hip ... wrist order (§5.6).
