@@ -150,3 +150,17 @@ if(SINEW_INSTALL AND NOT SINEW_SANITIZE AND NOT SINEW_FUZZ AND SINEW_BUILD_ADDON
   # It compiles Sinew's libraries in the parent project (make -j2).
   set_tests_properties(consumer_add_subdirectory PROPERTIES PROCESSORS 2)
 endif()
+
+# The README's C++ and Python examples, run as written (tests/docs/run-readme-examples): the
+# C++ one is built as a user project against this build tree's package, so it needs the
+# package files (SINEW_INSTALL) and uninstrumented libraries; the Python one runs when the
+# module is built.
+if(SINEW_INSTALL AND NOT SINEW_SANITIZE AND NOT SINEW_FUZZ AND EXISTS /usr/bin/python3)
+  add_test(NAME readme_examples
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/run-readme-examples
+            --readme ${PROJECT_SOURCE_DIR}/README.md --source-dir ${PROJECT_SOURCE_DIR}
+            --build-dir ${PROJECT_BINARY_DIR} --work-dir ${CMAKE_CURRENT_BINARY_DIR}/readme_examples
+            --cmake ${CMAKE_COMMAND}
+            "--python-dir=$<$<TARGET_EXISTS:sinew_python>:$<TARGET_FILE_DIR:sinew_python>>")
+  set_tests_properties(readme_examples PROPERTIES LABELS docs TIMEOUT 600)
+endif()
