@@ -89,8 +89,8 @@ set_target_properties(sinew_python PROPERTIES INSTALL_RPATH "$ORIGIN/${_sinew_py
 install(TARGETS sinew_python LIBRARY DESTINATION ${SINEW_PYTHON_INSTALL_DIR})
 
 if(BUILD_TESTING)
-  set(_sinew_models_dir ${PROJECT_SOURCE_DIR}/../shared/models)
-  # Values computed by the C++ library on the shared models, compared with the module's.
+  set(_sinew_models_dir ${PROJECT_SOURCE_DIR}/data/models)
+  # Values computed by the C++ library on the models of data/models, compared with the module's.
   add_executable(sinew-python-reference ${PROJECT_SOURCE_DIR}/tests/python/reference_values.cc)
   target_link_libraries(sinew-python-reference PRIVATE Sinew::core)
   if(TARGET sinew_urdfreader)

@@ -65,19 +65,16 @@ if(SINEW_BUILD_ADDON_URDFREADER)
   sinew_add_test(test_urdfreader urdfreader/test_urdfreader.cc)
   target_link_libraries(test_urdfreader PRIVATE Sinew::urdfreader)
   target_include_directories(test_urdfreader PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
-  target_compile_definitions(test_urdfreader PRIVATE
-    SINEW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  target_compile_definitions(test_urdfreader PRIVATE SINEW_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   # The inspection tool on the planar human, as text and as JSON.
-  set(_human ${PROJECT_SOURCE_DIR}/../shared/models/planar_human12.urdf)
-  if(EXISTS ${_human})
-    add_test(NAME urdf_inspect_text COMMAND rbdl-urdf-inspect ${_human})
-    set_tests_properties(urdf_inspect_text PROPERTIES
-      PASS_REGULAR_EXPRESSION "q_size 12, qdot_size 12.*Total mass 80 kg")
-    add_test(NAME urdf_inspect_json COMMAND rbdl-urdf-inspect --json ${_human})
-    set_tests_properties(urdf_inspect_json PROPERTIES PASS_REGULAR_EXPRESSION "\"qdot_size\": 12")
-    add_test(NAME urdf_inspect_missing_file COMMAND rbdl-urdf-inspect /nonexistent.urdf)
-    set_tests_properties(urdf_inspect_missing_file PROPERTIES WILL_FAIL TRUE)
-  endif()
+  set(_human ${PROJECT_SOURCE_DIR}/data/models/planar_human12.urdf)
+  add_test(NAME urdf_inspect_text COMMAND rbdl-urdf-inspect ${_human})
+  set_tests_properties(urdf_inspect_text PROPERTIES
+    PASS_REGULAR_EXPRESSION "q_size 12, qdot_size 12.*Total mass 80 kg")
+  add_test(NAME urdf_inspect_json COMMAND rbdl-urdf-inspect --json ${_human})
+  set_tests_properties(urdf_inspect_json PROPERTIES PASS_REGULAR_EXPRESSION "\"qdot_size\": 12")
+  add_test(NAME urdf_inspect_missing_file COMMAND rbdl-urdf-inspect /nonexistent.urdf)
+  set_tests_properties(urdf_inspect_missing_file PROPERTIES WILL_FAIL TRUE)
 endif()
 
 if(SINEW_BUILD_ADDON_MUSCLE)
@@ -128,7 +125,7 @@ if(TARGET sinew_lift)
   sinew_add_test(test_lift_analysis lift/test_lift_analysis.cc)
   target_link_libraries(test_lift_analysis PRIVATE sinew_lift)
   target_compile_definitions(test_lift_analysis PRIVATE
-    SINEW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    SINEW_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
 
 # Packaging (tests/consumer/run-consumer-tests): install into a temporary prefix, then a user

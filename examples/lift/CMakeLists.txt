@@ -1,4 +1,4 @@
-# The stoop-lift study (../shared/spec/lift-model.md): models, MTGs, constraint
+# The stoop-lift study (its model description is in docs/): models, MTGs, constraint
 # sets, the recorded trial, and the programs lift-analyze and lift-simulate.
 add_library(sinew_lift STATIC
   src/lift_model.cc src/muscles.cc src/urdf_writer.cc src/stoop2.cc src/analysis.cc
@@ -19,14 +19,12 @@ foreach(tool lift-analyze lift-simulate lift-study)
 endforeach()
 
 if(BUILD_TESTING)
-  set(_stoop2 ${PROJECT_SOURCE_DIR}/../shared/data/stoop2)
+  set(_stoop2 ${PROJECT_SOURCE_DIR}/data/stoop2)
   set(_out ${CMAKE_CURRENT_BINARY_DIR}/test-output)
   file(MAKE_DIRECTORY ${_out})
-  if(EXISTS ${_stoop2}/q_stoop2.csv)
-    add_test(NAME lift_analyze COMMAND lift-analyze --data ${_stoop2} --out ${_out}/analysis)
-    set_tests_properties(lift_analyze PROPERTIES
-      PASS_REGULAR_EXPRESSION "peak L5/S1 extension moment -197.0[0-9] N m at 2.32 s")
-  endif()
+  add_test(NAME lift_analyze COMMAND lift-analyze --data ${_stoop2} --out ${_out}/analysis)
+  set_tests_properties(lift_analyze PROPERTIES
+    PASS_REGULAR_EXPRESSION "peak L5/S1 extension moment -197.0[0-9] N m at 2.32 s")
   add_test(NAME lift_analyze_missing_data
            COMMAND lift-analyze --data /nonexistent --out ${_out}/no-analysis)
   set_tests_properties(lift_analyze_missing_data PROPERTIES

@@ -4,8 +4,7 @@ constraint and a muscle.
 
 Run it with Debian's interpreter and the module on PYTHONPATH, e.g. from a build tree:
     PYTHONPATH=build/python /usr/bin/python3 python_bindings_stub/examples/quickstart.py
-The planar human model is read from $SINEW_MODELS_DIR (default: ../shared/models next to
-the repository).
+The planar human model is read from $SINEW_MODELS_DIR (default: the repository's data/models).
 """
 
 import os
@@ -16,7 +15,7 @@ import numpy as np
 import sinew
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
-MODELS = pathlib.Path(os.environ.get("SINEW_MODELS_DIR", REPO.parent / "shared" / "models"))
+MODELS = pathlib.Path(os.environ.get("SINEW_MODELS_DIR", REPO / "data" / "models"))
 
 # 1. A model from a URDF file: 12 planar degrees of freedom (pelvis x, z, pitch; joints).
 model = sinew.load_urdf(MODELS / "planar_human12.urdf")

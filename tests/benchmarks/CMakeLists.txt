@@ -6,7 +6,7 @@ sinew_target_warnings(sinew-bench-core)
 if(SINEW_BUILD_ADDON_URDFREADER)
   target_link_libraries(sinew-bench-core PRIVATE Sinew::urdfreader)
   target_compile_definitions(sinew-bench-core PRIVATE SINEW_BENCH_URDF
-    SINEW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    SINEW_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
 if(SINEW_BUILD_ADDON_MUSCLE)
   add_executable(sinew-bench-muscle bench_muscle.cc)
@@ -29,8 +29,8 @@ if(SINEW_BUILD_ADDON_URDFREADER AND SINEW_VALGRIND_INCLUDE_DIR)
   target_link_libraries(sinew-callgrind-driver PRIVATE Sinew::core Sinew::urdfreader)
   target_include_directories(sinew-callgrind-driver SYSTEM PRIVATE ${SINEW_VALGRIND_INCLUDE_DIR})
   sinew_target_warnings(sinew-callgrind-driver)
-  set(_sinew_models ${PROJECT_SOURCE_DIR}/../shared/models)
-  if(BUILD_TESTING AND SINEW_VALGRIND AND NOT SINEW_SANITIZE AND EXISTS ${_sinew_models}/panda.urdf)
+  set(_sinew_models ${PROJECT_SOURCE_DIR}/data/models)
+  if(BUILD_TESTING AND SINEW_VALGRIND AND NOT SINEW_SANITIZE)
     add_test(NAME callgrind_counts
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/callgrind-counts
         --driver $<TARGET_FILE:sinew-callgrind-driver> --valgrind ${SINEW_VALGRIND}

@@ -1,4 +1,4 @@
-// The 12-DoF planar human of ../shared/models/planar_human12.urdf, built by
+// The 12-DoF planar human of data/models/planar_human12.urdf, built by
 // hand with AddBody (x forward, z up, rotations about y). Used by the
 // benchmarks and as the independent reference for the URDF reader. Bodies
 // are added in the order RBDL's reader uses for this file: depth first, with

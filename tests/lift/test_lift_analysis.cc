@@ -22,7 +22,7 @@ using sinew_test::errorMessage;
 
 namespace {
 
-const std::string kTrial = std::string(SINEW_SHARED_DIR) + "/data/stoop2";
+const std::string kTrial = std::string(SINEW_DATA_DIR) + "/stoop2";
 
 bool haveTrial() {
   struct stat info;
@@ -121,7 +121,7 @@ TEST(Stoop2, CsvErrorsNameFileLineAndColumn) {
 }
 
 TEST(Stoop2, TrialLoadsAndMapsOntoTheLumpedModel) {
-  if (!haveTrial()) GTEST_SKIP() << kTrial << " not found";
+  ASSERT_TRUE(haveTrial()) << kTrial << " not found";
   const Stoop2Trial trial = loadStoop2(kTrial);
   ASSERT_EQ(trial.rows(), 196);
   EXPECT_EQ(trial.lastLoadedRow(), 109);
@@ -137,7 +137,7 @@ TEST(Stoop2, TrialLoadsAndMapsOntoTheLumpedModel) {
 
 // stoop2 README §7, "Lumped model" column, and the authors' figures from the files.
 TEST(Stoop2, InverseDynamicsOfTheRecordedLift) {
-  if (!haveTrial()) GTEST_SKIP() << kTrial << " not found";
+  ASSERT_TRUE(haveTrial()) << kTrial << " not found";
   const LiftModel human(Case::HumanOnly);
   const LiftMuscles muscles(human);
   const RecordedLiftAnalysis r = analyseRecordedLift(human, muscles, loadStoop2(kTrial));

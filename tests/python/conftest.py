@@ -95,14 +95,15 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(pytest.mark.skip(reason="the coverage check needs the whole suite"))
 
 
-MODELS_DIR = pathlib.Path(os.environ.get("SINEW_MODELS_DIR", REPO.parent / "shared" / "models"))
+MODELS_DIR = pathlib.Path(os.environ.get("SINEW_MODELS_DIR", REPO / "data" / "models"))
 
 
 @pytest.fixture(scope="session")
 def models_dir():
-    """The shared URDF models (../shared/models from the repository root)."""
+    """The URDF models of the repository (data/models, or $SINEW_MODELS_DIR)."""
+    # They ship with the repository: a missing model is a failure, not a skip.
     if not (MODELS_DIR / "planar_human12.urdf").is_file():
-        pytest.skip("the shared models are missing: expected them in " + str(MODELS_DIR))
+        pytest.fail("the URDF models are missing: expected them in " + str(MODELS_DIR))
     return MODELS_DIR
 
 

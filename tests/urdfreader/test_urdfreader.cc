@@ -14,16 +14,17 @@ using namespace RigidBodyDynamics::Addons;
 
 namespace {
 
-const std::string kShared = SINEW_SHARED_DIR;
+const std::string kModels = std::string(SINEW_DATA_DIR) + "/models/";
 
+/// data/models/<name>, or "" when the repository's copy cannot be read.
 std::string sharedModel(const std::string& name) {
-  const std::string path = kShared + "/models/" + name;
+  const std::string path = kModels + name;
   if (!std::ifstream(path)) return "";
   return path;
 }
 
-#define REQUIRE_SHARED(path) \
-  if ((path).empty()) GTEST_SKIP() << "../shared/models is missing; shared-model tests skipped"
+// The models ship with the repository, so a missing one is a failure, not a skip.
+#define REQUIRE_SHARED(path) ASSERT_FALSE((path).empty()) << "cannot read a model of " << kModels
 
 std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
   for (size_t pos = text.find(from); pos != std::string::npos;

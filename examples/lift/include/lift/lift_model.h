@@ -1,5 +1,5 @@
 // The models of the stoop-lift study (Millard, Sreenivasa & Mombaur 2017;
-// ../shared/spec/lift-model.md): the planar 12-DoF human with lumped limbs
+// the model description in docs/): the planar 12-DoF human with lumped limbs
 // (§2), the 15 kg box (§3) and the 9-DoF lower-back exoskeleton (§4),
 // assembled in the coordinate numbering of §1, with the constraint sets of the
 // three phases (§6.2) and the derived force quantities (§6.3, §4.5).

@@ -1,4 +1,4 @@
-// The recorded stoop lift (../shared/data/stoop2/, its README explains every
+// The recorded stoop lift (data/stoop2/, its README explains every
 // column): CSV reading with errors that name file, line and column, and the
 // mapping onto the lumped 15-coordinate model.
 #ifndef SINEW_LIFT_STOOP2_H
