@@ -45,6 +45,17 @@ option(SINEW_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
 include(cmake/SinewWarnings.cmake)
 include(cmake/SinewInstall.cmake)
 
+# The command line of the tools (tools/common/sinew_cli.h): CLI11, header-only, linked by the
+# executables alone (Debian: libcli11-dev).
+find_package(CLI11 2.1 CONFIG)
+if(NOT CLI11_FOUND)
+  message(FATAL_ERROR "Sinew: CLI11 not found; the command-line tools need it (Debian: apt-get install libcli11-dev)")
+endif()
+add_library(sinew_cli INTERFACE)
+target_include_directories(sinew_cli INTERFACE ${PROJECT_SOURCE_DIR}/tools/common)
+target_link_libraries(sinew_cli INTERFACE CLI11::CLI11)
+target_compile_definitions(sinew_cli INTERFACE SINEW_VERSION="${PROJECT_VERSION}")
+
 if(SINEW_FUZZ)
   # Coverage instrumentation for libFuzzer in every target of the fuzz build.
   add_compile_options(-fsanitize=fuzzer-no-link)
@@ -97,6 +108,15 @@ endif()
 
 if(SINEW_BUILD_BENCHMARKS)
   add_subdirectory(tests/benchmarks)
+endif()
+
+# The data the tools read (share/sinew, found from the installed tools' folder) and the
+# muscle curves' plotting script; the lift programs install their own script.
+if(SINEW_INSTALL)
+  install(DIRECTORY data/ DESTINATION ${SINEW_INSTALL_DATADIR})
+  if(SINEW_BUILD_ADDON_MUSCLE)
+    install(PROGRAMS addons/muscle/tools/plot_mtg.py DESTINATION ${SINEW_INSTALL_DATADIR}/scripts)
+  endif()
 endif()
 
 add_subdirectory(docs)  # option SINEW_BUILD_DOCS (ON when doxygen is found, OFF for sanitize/fuzz)

@@ -7,6 +7,7 @@
 #                      FIND "<find_package arguments>" [PKG_CONFIG "<pkg-config module>"...])
 #   sinew_install_component(<target> <component> [DESCRIPTION <text>]
 #                           [INCLUDE_DIRS <dir>...] [TOOLS <executable>...])
+#   sinew_install_tools(<executable>...)
 #
 # Components depend on each other through `target_link_libraries(... Sinew::<other>)`;
 # sinew_install_package() reads those links, so a new component needs no other change.
@@ -116,16 +117,34 @@ function(sinew_install_component target component)
             FILES_MATCHING PATTERN "*.h")
   endforeach()
   if(arg_TOOLS)
-    _sinew_relative_install_path(bin_to_lib ${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_LIBDIR})
-    if(IS_ABSOLUTE "${bin_to_lib}")
-      set(tool_rpath "${bin_to_lib}")
-    else()
-      set(tool_rpath "$ORIGIN/${bin_to_lib}")
-    endif()
-    set_target_properties(${arg_TOOLS} PROPERTIES INSTALL_RPATH "${tool_rpath}")
-    install(TARGETS ${arg_TOOLS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    sinew_install_tools(${arg_TOOLS})
   endif()
 endfunction()
+
+# Installs command-line tools into ${CMAKE_INSTALL_BINDIR}; they find the installed libraries
+# through an $ORIGIN-relative RPATH, so the prefix can move. Tools built without install rules
+# (SINEW_INSTALL OFF) are left alone.
+function(sinew_install_tools)
+  if(NOT SINEW_INSTALL OR NOT ARGN)
+    return()
+  endif()
+  _sinew_relative_install_path(bin_to_lib ${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_LIBDIR})
+  if(IS_ABSOLUTE "${bin_to_lib}")
+    set(tool_rpath "${bin_to_lib}")
+  else()
+    set(tool_rpath "$ORIGIN/${bin_to_lib}")
+  endif()
+  set_target_properties(${ARGN} PROPERTIES INSTALL_RPATH "${tool_rpath}")
+  install(TARGETS ${ARGN} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()
+
+# The data folder of the installed tools: data/ (the recorded trial, the URDF models, the
+# authors' solutions, with their licences) and the plotting scripts under scripts/.
+set(SINEW_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/sinew CACHE STRING
+    "Install directory of Sinew's data and scripts, relative to the prefix")
+# The path the tools follow from their own folder to the installed data (relative, or
+# absolute when the install directories are).
+_sinew_relative_install_path(SINEW_BIN_TO_DATADIR ${CMAKE_INSTALL_BINDIR} ${SINEW_INSTALL_DATADIR})
 
 # pkg-config module name of a component.
 function(_sinew_pkg_config_module out component)

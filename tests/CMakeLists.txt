@@ -133,17 +133,103 @@ endif()
 # pkg-config, and a Sinew::core user without urdfdom and NLopt. Needs the whole build (install).
 if(SINEW_INSTALL AND NOT SINEW_SANITIZE AND NOT SINEW_FUZZ AND SINEW_BUILD_ADDON_URDFREADER
    AND SINEW_BUILD_ADDON_MUSCLE)
-  foreach(step install find-install find-build-tree add-subdirectory pkg-config core-only errors ocp)
+  foreach(step install find-install find-build-tree add-subdirectory pkg-config core-only errors ocp
+               tools)
     string(REPLACE "-" "_" name consumer_${step})
     add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run-consumer-tests
                                   ${step} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer)
     set_tests_properties(${name} PROPERTIES LABELS consumer TIMEOUT 900
       PASS_REGULAR_EXPRESSION "run-consumer-tests ${step}: ok")
-    if(step MATCHES "^(find-install|pkg-config|core-only|errors|ocp)$")
+    if(step MATCHES "^(find-install|pkg-config|core-only|errors|ocp|tools)$")
       set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED sinew_consumer_install)
     endif()
   endforeach()
   set_tests_properties(consumer_install PROPERTIES FIXTURES_SETUP sinew_consumer_install)
   # It compiles Sinew's libraries in the parent project (make -j2).
   set_tests_properties(consumer_add_subdirectory PROPERTIES PROCESSORS 2)
+endif()
+
+# The command line of the five tools (tools/common/sinew_cli.h): --help and --version exit 0,
+# unknown options and malformed or out-of-range numbers exit 2 with a message naming them.
+function(sinew_add_cli_error_test name tool expected)
+  add_test(NAME cli_${name}
+           COMMAND sh -c "\"$0\" \"$@\" 2>&1; echo \"exit status $?\"" $<TARGET_FILE:${tool}> ${ARGN})
+  set_tests_properties(cli_${name} PROPERTIES
+    PASS_REGULAR_EXPRESSION "${tool}: error: ${expected}.*exit status 2")
+endfunction()
+set(_sinew_tools lift-study lift-analyze lift-simulate mtg-curves rbdl-urdf-inspect)
+foreach(tool IN LISTS _sinew_tools)
+  if(NOT TARGET ${tool})
+    continue()
+  endif()
+  add_test(NAME cli_${tool}_help COMMAND ${tool} --help)
+  set_tests_properties(cli_${tool}_help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: ${tool} ")
+  add_test(NAME cli_${tool}_help_status COMMAND ${tool} --help)  # the exit status alone
+  add_test(NAME cli_${tool}_version COMMAND sh -c "\"$0\" --version && echo exit status 0"
+                                            $<TARGET_FILE:${tool}>)
+  set_tests_properties(cli_${tool}_version PROPERTIES
+    PASS_REGULAR_EXPRESSION "^${tool} \\(Sinew\\) ${PROJECT_VERSION}\nexit status 0")
+  set(_required "")  # what a tool needs before it looks at the rest
+  if(tool STREQUAL "mtg-curves")
+    set(_required --joint HipExtension)
+  elseif(tool STREQUAL "rbdl-urdf-inspect")
+    set(_required robot.urdf)
+  endif()
+  sinew_add_cli_error_test(${tool}_unknown_option ${tool}
+    "The following argument was not expected: --frobnicate" ${_required} --frobnicate)
+endforeach()
+if(TARGET lift-study)
+  set(_int "expected an integer in \\[1, 1000\\], got")
+  # Counts that would grow the problem without bound or overflow an int.
+  sinew_add_cli_error_test(lift_study_intervals_1e9 lift-study "--intervals: ${_int} '1e9'"
+    --intervals 1e9,1,1)
+  sinew_add_cli_error_test(lift_study_intervals_1e10 lift-study "--intervals: ${_int} '1e10'"
+    --intervals 1e10,1,1)
+  sinew_add_cli_error_test(lift_study_intervals_fraction lift-study "--intervals: ${_int} '3.7'"
+    --intervals 3.7,4,4)
+  sinew_add_cli_error_test(lift_study_intervals_bound lift-study "--intervals: ${_int} '1001'"
+    --intervals 4,1001,4)
+  sinew_add_cli_error_test(lift_study_intervals_count lift-study "--intervals: .*3 required"
+    --intervals 4,4)
+  sinew_add_cli_error_test(lift_study_time_limit lift-study
+    "--time-limit: expected a positive number, got '-1'" --time-limit -1)
+  sinew_add_cli_error_test(lift_study_max_iterations lift-study
+    "--max-iterations: expected an integer in \\[1, 2147483647\\], got '-5'" --max-iterations -5)
+  sinew_add_cli_error_test(lift_study_max_iterations_overflow lift-study
+    "--max-iterations: expected an integer in \\[1, 2147483647\\], got '99999999999'"
+    --max-iterations 99999999999)
+  sinew_add_cli_error_test(lift_study_tolerance_nan lift-study
+    "--tolerance: expected a positive number, got 'nan'" --tolerance nan)
+  sinew_add_cli_error_test(lift_study_formulation lift-study
+    "--formulation: expected 'full' or 'compact', got 'sparse'" --formulation sparse)
+endif()
+if(TARGET lift-simulate)
+  sinew_add_cli_error_test(lift_simulate_duration_text lift-simulate
+    "--duration: expected a number in \\(0, 3600\\], got 'long'" --duration long)
+  sinew_add_cli_error_test(lift_simulate_duration_range lift-simulate
+    "--duration: expected a number in \\(0, 3600\\], got '1e9'" --duration 1e9)
+  sinew_add_cli_error_test(lift_simulate_activation lift-simulate
+    "--activation: expected a number in \\[0, 1\\], got '1.5'" --activation 1.5)
+  sinew_add_cli_error_test(lift_simulate_atol lift-simulate
+    "--atol: expected a positive number, got '-1e-6'" --atol -1e-6)
+  sinew_add_cli_error_test(lift_simulate_samples lift-simulate
+    "--duration / --sample: expected at most 1e\\+06 samples" --duration 100 --sample 1e-5)
+endif()
+if(TARGET mtg-curves)
+  sinew_add_cli_error_test(mtg_curves_passive_scale_nan mtg-curves
+    "--passive-scale: expected a finite number >= 0, got 'nan'"
+    --joint HipExtension --passive-scale nan)
+  sinew_add_cli_error_test(mtg_curves_passive_scale_negative mtg-curves
+    "--passive-scale: expected a finite number >= 0, got '-2'"
+    --joint HipExtension --passive-scale -2)
+  sinew_add_cli_error_test(mtg_curves_mass mtg-curves
+    "--mass: expected a positive number, got '80kg'" --joint HipExtension --mass 80kg)
+  sinew_add_cli_error_test(mtg_curves_height mtg-curves
+    "--height: expected a positive number, got '0'" --joint HipExtension --height 0)
+  sinew_add_cli_error_test(mtg_curves_no_joint mtg-curves "--joint is required" --out .)
+endif()
+if(TARGET rbdl-urdf-inspect)
+  sinew_add_cli_error_test(urdf_inspect_no_file rbdl-urdf-inspect "file is required" --json)
+  sinew_add_cli_error_test(urdf_inspect_two_files rbdl-urdf-inspect
+    "The following argument was not expected: b.urdf" a.urdf b.urdf)
 endif()

@@ -10,7 +10,7 @@ if(SINEW_MUSCLE_FITTING)
 endif()
 
 add_executable(mtg-curves tools/mtg_curves.cc)
-target_link_libraries(mtg-curves PRIVATE Sinew::muscle)
+target_link_libraries(mtg-curves PRIVATE Sinew::muscle sinew_cli)
 sinew_target_warnings(mtg-curves)
 sinew_install_component(sinew_muscle muscle DESCRIPTION "Sinew Millard 2016 torque muscles (RBDL muscle add-on)"
   TOOLS mtg-curves)

@@ -2,21 +2,29 @@
 # sets, the recorded trial, and the programs lift-analyze and lift-simulate.
 add_library(sinew_lift STATIC
   src/lift_model.cc src/muscles.cc src/urdf_writer.cc src/stoop2.cc src/analysis.cc
-  src/simulation.cc src/output.cc src/lift_ocp.cc src/compact_ocp.cc)
+  src/simulation.cc src/output.cc src/lift_ocp.cc src/compact_ocp.cc src/data_paths.cc)
 target_include_directories(sinew_lift PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sinew_lift PUBLIC Sinew::core Sinew::muscle sinew_ocp)
 set_target_properties(sinew_lift PROPERTIES POSITION_INDEPENDENT_CODE ON)
 sinew_target_warnings(sinew_lift)
-# Where the plots come from: the lift programs call this script with Debian's python3.
+# Where the data and the plots come from (src/data_paths.cc): installed, the tools find
+# share/sinew from their own folder; in a build tree, the source tree's data/ and script.
 target_compile_definitions(sinew_lift PRIVATE
-  SINEW_LIFT_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_lift.py")
+  SINEW_LIFT_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_lift.py"
+  SINEW_LIFT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  SINEW_LIFT_BIN_TO_DATA="${SINEW_BIN_TO_DATADIR}")
 
-foreach(tool lift-analyze lift-simulate lift-study)
+set(_lift_tools lift-analyze lift-simulate lift-study)
+foreach(tool IN LISTS _lift_tools)
   string(REPLACE "-" "_" source ${tool})
   add_executable(${tool} tools/${source}.cc)
-  target_link_libraries(${tool} PRIVATE sinew_lift)
+  target_link_libraries(${tool} PRIVATE sinew_lift sinew_cli)
   sinew_target_warnings(${tool})
 endforeach()
+sinew_install_tools(${_lift_tools})
+if(SINEW_INSTALL)
+  install(PROGRAMS tools/plot_lift.py DESTINATION ${SINEW_INSTALL_DATADIR}/scripts)
+endif()
 
 if(BUILD_TESTING)
   set(_stoop2 ${PROJECT_SOURCE_DIR}/data/stoop2)

@@ -2,41 +2,36 @@
 //   mtg-curves --joint HipExtension [--dataset Gymnast|Anderson2007]
 //              [--gender Male|Female] [--age Young18To25|Middle55To65|SeniorOver65]
 //              [--mass 81.7] [--height 1.72] [--passive-scale S] [--out DIR]
+//              [--help] [--version]
 // Files (fiber coordinates, rad, rad/s, N m): <joint>_torque_angle.csv,
 // <joint>_torque_velocity.csv and <joint>_{active,passive,velocity}_curve.csv
 // (x, y, dy/dx, d2y/dx2). Plot them with plot_mtg.py.
 #include <rbdl/addons/muscle/muscle.h>
 #include <rbdl/rbdl_errors.h>
 
-#include <cstdlib>
-#include <cstring>
+#include "sinew_cli.h"
+
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
 
 using namespace RigidBodyDynamics;
 using namespace RigidBodyDynamics::Addons::Muscle;
 
 namespace {
 
-int lookUp(const char* const* names, int count, const std::string& value, const char* what) {
-  for (int k = 0; k < count; ++k)
-    if (value == names[k]) return k;
-  std::cerr << "mtg-curves: unknown " << what << " '" << value << "'; one of:";
-  for (int k = 0; k < count; ++k)
-    std::cerr << " " << names[k];
-  std::cerr << "\n";
-  std::exit(2);
+/// The names of an RBDL enumeration set (GenderSet::names ...) as a list.
+std::vector<std::string> namesOf(const char* const* names, int count) {
+  return std::vector<std::string>(names, names + count);
 }
 
-double number(const char* text, const char* what) {
-  char* end = nullptr;
-  const double value = std::strtod(text, &end);
-  if (end == text || *end != '\0') {
-    std::cerr << "mtg-curves: " << what << " must be a number, got '" << text << "'\n";
-    std::exit(2);
-  }
-  return value;
+/// The index of `value` in `names` (checked by the option's validator).
+int indexOf(const char* const* names, int count, const std::string& value) {
+  for (int k = 0; k < count; ++k)
+    if (value == names[k]) return k;
+  throw Errors::RBDLInvalidParameterError("expected one of the names, got '" + value + "'");
 }
 
 }  // namespace
@@ -44,53 +39,39 @@ double number(const char* text, const char* what) {
 int main(int argc, char** argv) {
   std::string joint, dataset = "Gymnast", gender = "Male", age = "Young18To25", out = ".";
   double mass = 81.7, height = 1.72, passive_scale = -1.;
-  for (int k = 1; k < argc; ++k) {
-    const std::string arg = argv[k];
-    if (arg == "-h" || arg == "--help") {
-      std::cout << "usage: mtg-curves --joint NAME [--dataset D] [--gender G] [--age A] [--mass kg]"
-                   " [--height m] [--passive-scale S] [--out DIR]\n";
-      return 0;
-    }
-    if (k + 1 >= argc) {
-      std::cerr << "mtg-curves: " << arg << " needs a value\n";
-      return 2;
-    }
-    const char* value = argv[++k];
-    if (arg == "--joint")
-      joint = value;
-    else if (arg == "--dataset")
-      dataset = value;
-    else if (arg == "--gender")
-      gender = value;
-    else if (arg == "--age")
-      age = value;
-    else if (arg == "--mass")
-      mass = number(value, "--mass");
-    else if (arg == "--height")
-      height = number(value, "--height");
-    else if (arg == "--passive-scale")
-      passive_scale = number(value, "--passive-scale");
-    else if (arg == "--out")
-      out = value;
-    else {
-      std::cerr << "mtg-curves: unknown option " << arg << "\n";
-      return 2;
-    }
-  }
-  if (joint.empty()) {
-    std::cerr << "mtg-curves: --joint is required (e.g. --joint HipExtension)\n";
-    return 2;
-  }
-  SubjectInformation subject;
-  subject.gender =
-      static_cast<GenderSet::item>(lookUp(GenderSet::names, GenderSet::Last, gender, "gender"));
-  subject.ageGroup = static_cast<AgeGroupSet::item>(
-      lookUp(AgeGroupSet::names, AgeGroupSet::Last, age, "age group"));
-  subject.massInKg = mass;
-  subject.heightInMeters = height;
-  const int data = lookUp(DataSet::names, DataSet::Last, dataset, "dataset");
-  const int entry = lookUp(JointTorqueSet::names, JointTorqueSet::Last, joint, "joint torque");
+  CLI::App app("Writes every curve of a torque-muscle dataset row as CSV (plot with plot_mtg.py).",
+               "mtg-curves");
+  sinew::cli::addCommonOptions(app);
+  app.add_option("--joint", joint, "the joint torque direction, e.g. HipExtension")
+      ->required()
+      ->check(sinew::cli::oneOf(namesOf(JointTorqueSet::names, JointTorqueSet::Last)));
+  app.add_option("--dataset", dataset, "Gymnast or Anderson2007 (default Gymnast)")
+      ->check(sinew::cli::oneOf(namesOf(DataSet::names, DataSet::Last)));
+  app.add_option("--gender", gender, "Male or Female (default Male)")
+      ->check(sinew::cli::oneOf(namesOf(GenderSet::names, GenderSet::Last)));
+  app.add_option("--age", age, "Young18To25, Middle55To65 or SeniorOver65 (default Young18To25)")
+      ->check(sinew::cli::oneOf(namesOf(AgeGroupSet::names, AgeGroupSet::Last)));
+  app.add_option("--mass", mass, "subject mass, kg")
+      ->check(sinew::cli::positiveNumber())
+      ->capture_default_str();
+  app.add_option("--height", height, "subject height, m")
+      ->check(sinew::cli::positiveNumber())
+      ->capture_default_str();
+  app.add_option("--passive-scale", passive_scale,
+                 "scale of the passive curve in the *_scaled column (default: unscaled)")
+      ->check(sinew::cli::nonNegativeNumber());
+  app.add_option("--out", out, "folder of the CSV files (default .)");
+  if (const int status = sinew::cli::parse(app, argc, argv); status >= 0) return status;
   try {
+    SubjectInformation subject;
+    subject.gender =
+        static_cast<GenderSet::item>(indexOf(GenderSet::names, GenderSet::Last, gender));
+    subject.ageGroup =
+        static_cast<AgeGroupSet::item>(indexOf(AgeGroupSet::names, AgeGroupSet::Last, age));
+    subject.massInKg = mass;
+    subject.heightInMeters = height;
+    const int data = indexOf(DataSet::names, DataSet::Last, dataset);
+    const int entry = indexOf(JointTorqueSet::names, JointTorqueSet::Last, joint);
     Millard2016TorqueMuscle muscle(static_cast<DataSet::item>(data), subject, entry, 0., 1., 1.,
                                    joint);
     Millard2016TorqueMuscle scaled = muscle;
@@ -130,8 +111,8 @@ int main(int argc, char** argv) {
               << muscle.getMaximumActiveIsometricTorque() << " N m, omega_max " << omega_max
               << " rad/s; wrote " << prefix << "_{torque_angle,torque_velocity,active_curve,"
               << "passive_curve,velocity_curve}.csv" << std::endl;
-  } catch (const Errors::RBDLError& e) {
-    std::cerr << "mtg-curves: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "mtg-curves: error: " << e.what() << "\n";
     return 1;
   }
   return 0;

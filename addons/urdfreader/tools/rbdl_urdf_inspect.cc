@@ -1,11 +1,16 @@
 // rbdl-urdf-inspect: what Sinew makes of a URDF file.
-//   rbdl-urdf-inspect [--floating-base] [--json] [--verbose] FILE.urdf
+//   rbdl-urdf-inspect [--floating-base] [--json] [--verbose] [--help] [--version] FILE.urdf
 // Prints the body hierarchy, one line per degree of freedom (q index, joint,
 // type, axis), body origins and the centre of mass at q = 0; --json prints
-// the same as one JSON object. Exit status 0 on success, 1 on a model error,
-// 2 on a usage error.
+// the same as one JSON object (numbers that are not finite as null). Exit
+// status 0 on success, 1 on a model error, 2 on a usage error.
 #include <rbdl/addons/urdfreader/urdfreader.h>
 #include <rbdl/rbdl.h>
+
+#include "sinew_cli.h"
+
+#include <cmath>
+#include <limits>
 
 #include <iomanip>
 #include <iostream>
@@ -34,10 +39,16 @@ std::string jsonString(const std::string& s) {
   return out.str();
 }
 
-std::string jsonVector(const Vector3d& v) {
+/// A JSON number, or null for inf and NaN (which JSON cannot represent).
+std::string jsonNumber(double value) {
+  if (!std::isfinite(value)) return "null";
   std::ostringstream out;
-  out << std::setprecision(12) << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]";
+  out << std::setprecision(12) << value;
   return out.str();
+}
+
+std::string jsonVector(const Vector3d& v) {
+  return "[" + jsonNumber(v[0]) + ", " + jsonNumber(v[1]) + ", " + jsonNumber(v[2]) + "]";
 }
 
 std::string axisText(const SpatialVector& axis) {
@@ -74,58 +85,26 @@ std::vector<Dof> dofsOf(const Model& model) {
   return dofs;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  bool floating_base = false, json = false, verbose = false;
-  std::string file;
-  for (int k = 1; k < argc; ++k) {
-    const std::string arg = argv[k];
-    if (arg == "--floating-base")
-      floating_base = true;
-    else if (arg == "--json")
-      json = true;
-    else if (arg == "--verbose")
-      verbose = true;
-    else if (arg == "-h" || arg == "--help") {
-      std::cout << "usage: rbdl-urdf-inspect [--floating-base] [--json] [--verbose] FILE.urdf\n";
-      return 0;
-    } else if (!arg.empty() && arg[0] == '-') {
-      std::cerr << "rbdl-urdf-inspect: unknown option " << arg << "\n";
-      return 2;
-    } else if (file.empty())
-      file = arg;
-    else {
-      std::cerr << "rbdl-urdf-inspect: only one file, got '" << file << "' and '" << arg << "'\n";
-      return 2;
-    }
-  }
-  if (file.empty()) {
-    std::cerr << "usage: rbdl-urdf-inspect [--floating-base] [--json] [--verbose] FILE.urdf\n";
-    return 2;
-  }
+/// Prints what Sinew makes of `file`; returns the exit status. Throws on model errors.
+int inspect(const std::string& file, bool floating_base, bool json, bool verbose) {
   Model model;
   Addons::URDFModelInfo info;
-  try {
-    Addons::SetURDFWarningHandler(
-        [](const std::string& w) { std::cerr << "warning: " << w << "\n"; });
-    Addons::URDFReadFromFile(file.c_str(), &model, floating_base, verbose && !json, &info);
-  } catch (const Errors::RBDLError& e) {
-    std::cerr << "rbdl-urdf-inspect: " << e.what() << "\n";
-    return 1;
-  }
+  Addons::SetURDFWarningHandler(
+      [](const std::string& w) { std::cerr << "warning: " << w << "\n"; });
+  Addons::URDFReadFromFile(file.c_str(), &model, floating_base, verbose && !json, &info);
   VectorNd q = VectorNd::Zero(model.q_size);
   for (unsigned int i = 1; i < model.mJoints.size(); ++i)
     if (model.mJoints[i].mJointType == JointTypeSpherical) q[model.multdof3_w_index[i]] = 1.;
-  double mass = 0.;
-  Vector3d com = Vector3d::Zero();
+  // Links welded to the world (a fixed root, its fixed children) are merged into
+  // body 0, which the centre of mass leaves out: it is the movable bodies'.
+  double mass = 0., movable_mass = 0.;
+  const double world_mass = model.mBodies[0].mMass;
+  Vector3d com = Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   const VectorNd qdot = VectorNd::Zero(model.qdot_size);
-  const bool has_mass = [&] {
-    for (const Body& b : model.mBodies)
-      if (b.mMass > 0.) return true;
-    return false;
-  }();
-  if (has_mass) Utils::CalcCenterOfMass(model, q, qdot, NULL, mass, com);
+  for (unsigned int i = 1; i < model.mBodies.size(); ++i)
+    movable_mass += model.mBodies[i].mMass;
+  const bool has_movable_mass = movable_mass > 0.;
+  if (has_movable_mass) Utils::CalcCenterOfMass(model, q, qdot, NULL, mass, com);
   const std::vector<Dof> dofs = dofsOf(model);
 
   if (json) {
@@ -135,15 +114,17 @@ int main(int argc, char** argv) {
               << ",\n  \"q_size\": " << model.q_size << ",\n  \"qdot_size\": " << model.qdot_size
               << ",\n  \"movable_bodies\": " << model.mBodies.size() - 1
               << ",\n  \"fixed_bodies\": " << model.mFixedBodies.size()
-              << ",\n  \"total_mass_kg\": " << std::setprecision(12) << mass
-              << ",\n  \"center_of_mass_at_zero_m\": " << jsonVector(com) << ",\n  \"dofs\": [";
+              << ",\n  \"total_mass_kg\": " << jsonNumber(mass)
+              << ",\n  \"mass_fixed_to_world_kg\": " << jsonNumber(world_mass)
+              << ",\n  \"center_of_mass_at_zero_m\": "
+              << (has_movable_mass ? jsonVector(com) : std::string("null")) << ",\n  \"dofs\": [";
     for (size_t k = 0; k < dofs.size(); ++k) {
       const SpatialVector& a = dofs[k].axis;
       std::cout << (k ? "," : "") << "\n    {\"q_index\": " << dofs[k].q_index
                 << ", \"body\": " << jsonString(dofs[k].body)
-                << ", \"joint_type\": " << jsonString(dofs[k].joint_type) << ", \"axis\": [" << a[0]
-                << ", " << a[1] << ", " << a[2] << ", " << a[3] << ", " << a[4] << ", " << a[5]
-                << "]}";
+                << ", \"joint_type\": " << jsonString(dofs[k].joint_type) << ", \"axis\": ["
+                << jsonNumber(a[0]) << ", " << jsonNumber(a[1]) << ", " << jsonNumber(a[2]) << ", "
+                << jsonNumber(a[3]) << ", " << jsonNumber(a[4]) << ", " << jsonNumber(a[5]) << "]}";
     }
     std::cout << "\n  ],\n  \"bodies\": [";
     bool first = true;
@@ -153,7 +134,8 @@ int main(int argc, char** argv) {
       std::cout << (first ? "" : ",") << "\n    {\"name\": " << jsonString(name)
                 << ", \"id\": " << id
                 << ", \"parent\": " << jsonString(model.GetBodyName(model.GetParentBodyId(id)))
-                << ", \"mass_kg\": " << model.mBodies[id].mMass << ", \"origin_at_zero_m\": "
+                << ", \"mass_kg\": " << jsonNumber(model.mBodies[id].mMass)
+                << ", \"origin_at_zero_m\": "
                 << jsonVector(CalcBodyToBaseCoordinates(model, q, id, Vector3d::Zero())) << "}";
       first = false;
     }
@@ -185,7 +167,35 @@ int main(int argc, char** argv) {
               << std::setw(16) << d.joint_type << std::right << " " << axisText(d.axis) << "\n";
   std::cout << "\nBody origins at q = 0 (base coordinates, m):\n"
             << Utils::GetNamedBodyOriginsOverview(model);
-  std::cout << "\nTotal mass " << mass << " kg, centre of mass at q = 0: " << com.transpose()
-            << " m\n";
+  if (has_movable_mass)
+    std::cout << "\nTotal mass " << mass << " kg, centre of mass at q = 0: " << com.transpose()
+              << " m\n";
+  else
+    std::cout << "\nNo movable mass: no centre of mass\n";
+  if (world_mass > 0.) std::cout << "Mass fixed to the world " << world_mass << " kg\n";
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool floating_base = false, json = false, verbose = false;
+  std::string file;
+  CLI::App app("What Sinew makes of a URDF file: bodies, degrees of freedom, origins, mass.",
+               "rbdl-urdf-inspect");
+  sinew::cli::addCommonOptions(app);
+  app.add_flag("--floating-base", floating_base, "give the root link a floating base");
+  app.add_flag("--json", json, "print one JSON object");
+  app.add_flag("--verbose", verbose, "print the reader's steps");
+  app.add_option("file", file, "the URDF file")->required();
+  if (const int status = sinew::cli::parse(app, argc, argv); status >= 0) return status;
+  // Nothing a file can contain may end the program by an exception.
+  try {
+    return inspect(file, floating_base, json, verbose);
+  } catch (const std::exception& e) {
+    std::cerr << "rbdl-urdf-inspect: error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "rbdl-urdf-inspect: error: unknown exception\n";
+  }
+  return 1;
 }

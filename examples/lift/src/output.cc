@@ -1,6 +1,8 @@
 // Result folders, CSV and JSON output, plots (see output.h).
 #include "lift/output.h"
 
+#include "lift/data_paths.h"
+
 #include <rbdl/rbdl_errors.h>
 
 #include <cmath>
@@ -126,25 +128,16 @@ std::string JsonObject::str(int indent) const {
   return out + std::string(static_cast<size_t>(indent), ' ') + "}";
 }
 
-double parseNumber(const std::string& option, const char* text) {
-  char* end = nullptr;
-  const double value = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(value))
-    throw RigidBodyDynamics::Errors::RBDLInvalidParameterError(
-        "option " + option + ": expected a finite number, got '" + text + "'");
-  return value;
-}
-
 bool runPlotScript(const std::string& kind, const std::string& folder,
                    const std::vector<std::string>& extra) {
   std::cout << std::flush;  // keep the program's report before the script's
 #ifdef SINEW_LIFT_PLOT_SCRIPT
-  const std::string script = SINEW_LIFT_PLOT_SCRIPT;
+  const std::string script = findScript("plot_lift.py", SINEW_LIFT_PLOT_SCRIPT);
 #else
-  const std::string script;
+  const std::string script = findScript("plot_lift.py", "");
 #endif
-  if (script.empty() || !fs::exists(script) || !fs::exists("/usr/bin/python3")) {
-    std::cerr << "plots skipped: /usr/bin/python3 or " << script << " not found\n";
+  if (script.empty() || !fs::exists("/usr/bin/python3")) {
+    std::cerr << "plots skipped: /usr/bin/python3 or plot_lift.py not found\n";
     return false;
   }
   std::string command = "/usr/bin/python3 '" + script + "' " + kind + " '" + folder + "'";

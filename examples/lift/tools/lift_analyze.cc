@@ -1,15 +1,18 @@
 // lift-analyze: the model checks of the lift study and the inverse dynamics
-// of the recorded lift (../shared/data/stoop2) with the human-only model.
+// of the recorded lift (data/stoop2) with the human-only model.
 //
 //   lift-analyze [--data DIR] [--out DIR] [--no-plots]
 //
 // Writes DIR/analysis.json, DIR/timeseries.csv, the two models as URDF and PNG plots (joint angles,
 // joint torques, pelvis residuals, activations).
 #include "lift/analysis.h"
+#include "lift/data_paths.h"
 #include "lift/output.h"
 #include "lift/urdf_writer.h"
 
 #include <rbdl/rbdl_errors.h>
+
+#include "sinew_cli.h"
 
 #include <cmath>
 #include <cstring>
@@ -29,31 +32,23 @@ JsonObject statistics(const AbsoluteStatistics& s) {
   return o;
 }
 
-int usage(const char* message) {
-  std::cerr << "lift-analyze: " << message << "\n"
-            << "usage: lift-analyze [--data DIR] [--out DIR] [--no-plots]\n"
-            << "  --data DIR   the recorded trial (default ../shared/data/stoop2)\n"
-            << "  --out DIR    result folder (default lift-analysis)\n";
-  return 2;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string data_dir = "../shared/data/stoop2", out_dir = "lift-analysis";
-  bool plots = true;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if ((arg == "--data" || arg == "--out") && i + 1 < argc)
-      (arg == "--data" ? data_dir : out_dir) = argv[++i];
-    else if (arg == "--no-plots")
-      plots = false;
-    else if (arg == "--help" || arg == "-h")
-      return usage("the model checks and the recorded lift's inverse dynamics"), 0;
-    else
-      return usage(("unknown or incomplete argument '" + arg + "'").c_str());
-  }
+  std::string data_option, out_dir = "lift-analysis";
+  bool no_plots = false;
+  CLI::App app("The model checks of the lift study and the inverse dynamics of the recorded lift.",
+               "lift-analyze");
+  sinew::cli::addCommonOptions(app);
+  app.add_option("--data", data_option,
+                 "the recorded trial (data/stoop2) or the data folder holding it "
+                 "(default: $SINEW_DATA_DIR, else the installed data, else the source tree's)");
+  app.add_option("--out", out_dir, "result folder (default lift-analysis)");
+  app.add_flag("--no-plots", no_plots, "write no PNG plots");
+  if (const int status = sinew::cli::parse(app, argc, argv); status >= 0) return status;
+  const bool plots = !no_plots;
   try {
+    const std::string data_dir = findTrialDirectory(data_option);
     StagedFolder out(out_dir);
     const LiftModel human(Case::HumanOnly), exo(Case::WithExo);
     const LiftMuscles muscles(human);

@@ -5,6 +5,7 @@
 //   lift-simulate [--case human|exo] [--phase bend|load|lift] [--duration S]
 //                 [--static | --activation A | --controls FILE.csv]
 //                 [--atol X] [--rtol X] [--sample S] [--out DIR] [--no-plots]
+//                 [--help] [--version]
 //
 // Starts from the §2.6 start pose at rest. --static (default) holds the
 // activations that keep the start pose in equilibrium (the static analysis);
@@ -16,6 +17,8 @@
 
 #include <rbdl/rbdl_errors.h>
 
+#include "sinew_cli.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
@@ -26,52 +29,54 @@ using namespace sinew::lift;
 
 namespace {
 
-int usage(const std::string& message) {
-  std::cerr << "lift-simulate: " << message << "\n"
-            << "usage: lift-simulate [--case human|exo] [--phase bend|load|lift] [--duration S]\n"
-            << "                     [--static | --activation A | --controls FILE.csv]\n"
-            << "                     [--atol X] [--rtol X] [--sample S] [--out DIR] [--no-plots]\n";
-  return 2;
-}
+/// Samples a simulation may write: bounds --duration / --sample, the length of
+/// trajectory.csv and the memory of the run.
+constexpr double kMaxSamples = 1e6;
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string case_name = "human", phase_name = "bend", controls_file, out_dir = "lift-simulation";
   double activation = -1.;
-  bool plots = true;
+  bool plots = true, no_plots = false, static_controls = false;
   SimulationOptions options;
+  CLI::App app("Forward simulation of the constrained lift model driven by MTG activations.",
+               "lift-simulate");
+  sinew::cli::addCommonOptions(app);
+  app.add_option("--case", case_name, "human or exo (default human)");
+  app.add_option("--phase", phase_name, "bend, load or lift (default bend)");
+  app.add_option("--duration", options.duration, "simulated time, s")
+      ->check(sinew::cli::numberWhere("a number in (0, 3600]",
+                                      [](double v) { return v > 0. && v <= 3600.; }))
+      ->capture_default_str();
+  CLI::Option* static_option = app.add_flag(
+      "--static", static_controls, "hold the start pose's equilibrium activations (default)");
+  CLI::Option* activation_option =
+      app.add_option("--activation", activation, "drive all 18 MTGs with A (exo motors off)")
+          ->check(sinew::cli::numberIn(0., 1.));
+  CLI::Option* controls_option = app.add_option(
+      "--controls", controls_file, "CSV of t, a_1..a_18[, motor_hip, motor_lumbar] rows");
+  static_option->excludes(activation_option)->excludes(controls_option);
+  activation_option->excludes(controls_option);
+  app.add_option("--atol", options.integrator.absolute_tolerance, "RKF45 absolute tolerance")
+      ->check(sinew::cli::positiveNumber())
+      ->capture_default_str();
+  app.add_option("--rtol", options.integrator.relative_tolerance, "RKF45 relative tolerance")
+      ->check(sinew::cli::positiveNumber())
+      ->capture_default_str();
+  app.add_option("--sample", options.sample_interval, "output sample interval, s")
+      ->check(sinew::cli::positiveNumber())
+      ->capture_default_str();
+  app.add_option("--out", out_dir, "result folder (default lift-simulation)");
+  app.add_flag("--no-plots", no_plots, "write no PNG plots");
+  if (const int status = sinew::cli::parse(app, argc, argv); status >= 0) return status;
+  plots = !no_plots;
+  if (options.duration / options.sample_interval > kMaxSamples) {
+    std::cerr << "lift-simulate: error: --duration / --sample: expected at most " << kMaxSamples
+              << " samples, got " << options.duration / options.sample_interval << "\n";
+    return 2;
+  }
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
-      const bool has_value = i + 1 < argc;
-      if (arg == "--case" && has_value)
-        case_name = argv[++i];
-      else if (arg == "--phase" && has_value)
-        phase_name = argv[++i];
-      else if (arg == "--duration" && has_value)
-        options.duration = parseNumber(arg, argv[++i]);
-      else if (arg == "--static")
-        activation = -1., controls_file.clear();
-      else if (arg == "--activation" && has_value)
-        activation = parseNumber(arg, argv[++i]);
-      else if (arg == "--controls" && has_value)
-        controls_file = argv[++i];
-      else if (arg == "--atol" && has_value)
-        options.integrator.absolute_tolerance = parseNumber(arg, argv[++i]);
-      else if (arg == "--rtol" && has_value)
-        options.integrator.relative_tolerance = parseNumber(arg, argv[++i]);
-      else if (arg == "--sample" && has_value)
-        options.sample_interval = parseNumber(arg, argv[++i]);
-      else if (arg == "--out" && has_value)
-        out_dir = argv[++i];
-      else if (arg == "--no-plots")
-        plots = false;
-      else
-        return usage("unknown or incomplete argument '" + arg + "'");
-    }
-    if (activation != -1. && !(activation >= 0. && activation <= 1.))
-      return usage("--activation must lie in [0, 1]");
     const Case which = parseCase(case_name);
     options.phase = parsePhase(phase_name);
     if (options.phase != Phase::Bend)

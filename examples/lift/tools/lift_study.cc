@@ -7,8 +7,10 @@
 //              [--cost-scale C] [--warm-start DIR] [--out DIR] [--no-plots]
 //              [--lumbar-coupling dynamics|nodes] [--authors-boundary-conditions]
 //              [--data DIR] [--compare-with DIR] [--ipopt-print-level N]
+//              [--guess naive|static] [--help] [--version]
 #include "lift/analysis.h"
 #include "lift/compact_ocp.h"
+#include "lift/data_paths.h"
 #include "lift/lift_ocp.h"
 #include "lift/output.h"
 #include "lift/simulation.h"
@@ -16,12 +18,15 @@
 #include <ocp/nlp.h>
 #include <rbdl/rbdl_errors.h>
 
+#include "sinew_cli.h"
+
 #include <chrono>
 #include <filesystem>
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -34,18 +39,59 @@ namespace {
 
 const double kDeg = 180. / M_PI;
 
-int usage(const std::string& message) {
-  std::cerr
-      << "lift-study: " << message << "\n"
-      << "usage: lift-study [--case human|exo] [--solver ipopt|slsqp] [--formulation "
-         "full|compact]\n"
-      << "                  [--quick]\n"
-      << "                  [--intervals N1,N2,N3] [--tolerance 1e-8] [--max-iterations N]\n"
-      << "                  [--time-limit S] [--cost-scale C] [--warm-start DIR] [--out DIR]\n"
-      << "                  [--no-plots]\n"
-      << "                  [--lumbar-coupling dynamics|nodes] [--authors-boundary-conditions]\n"
-      << "                  [--data DIR] [--compare-with DIR]\n";
-  return 2;
+/// Every command-line choice of a study; `addOptions` declares them all, so a
+/// new option is one member here and one line there.
+struct StudyOptions {
+  std::string case_name = "human", solver = "ipopt", formulation, guess = "naive";
+  std::string out_dir, warm_start, compare_with, data_dir, lumbar_coupling = "dynamics";
+  std::vector<int> intervals;              // empty: the formulation's default grid
+  double tolerance = 0., cost_scale = 0.;  // 0: not given (the default of --quick / the solver)
+  double time_limit = 0.;                  // 0: no limit
+  int max_iterations = 0;                  // 0: the solver's default
+  int ipopt_print_level = -1;              // -1: the solver's default
+  bool quick = false, no_plots = false, authors_boundary_conditions = false;
+};
+
+/// Intervals of one phase at most: bounds the problem's size (and memory) well
+/// above the grids the study uses.
+constexpr int kMaxIntervalsPerPhase = 1000;
+
+void addOptions(CLI::App& app, StudyOptions& o) {
+  namespace cli = sinew::cli;
+  app.add_option("--case", o.case_name, "human or exo (default human)");
+  app.add_option("--solver", o.solver, "ipopt or slsqp (default ipopt)");
+  app.add_option("--formulation", o.formulation,
+                 "full or compact (default: full with Ipopt, compact with SLSQP)")
+      ->check(cli::oneOf({"full", "compact"}));
+  app.add_flag("--quick", o.quick, "RKF45 tolerance 1e-6 instead of 1e-8 (unless --tolerance)");
+  app.add_option("--intervals", o.intervals, "shooting intervals of the three phases, N1,N2,N3")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(cli::integerIn(1, kMaxIntervalsPerPhase));
+  app.add_option("--tolerance", o.tolerance, "RKF45 tolerance (default 1e-8)")
+      ->check(cli::positiveNumber());
+  app.add_option("--max-iterations", o.max_iterations, "solver iterations at most")
+      ->check(cli::integerIn(1, std::numeric_limits<int>::max()));
+  app.add_option("--time-limit", o.time_limit, "solve time at most, s")
+      ->check(cli::positiveNumber());
+  app.add_option("--cost-scale", o.cost_scale, "divide the cost by C (default: the solver's)")
+      ->check(cli::positiveNumber());
+  app.add_option("--warm-start", o.warm_start, "start from the nodes.csv of an earlier run's DIR");
+  app.add_option("--out", o.out_dir, "result folder (default lift-study-<case>)");
+  app.add_flag("--no-plots", o.no_plots, "write no PNG plots");
+  app.add_option("--ipopt-print-level", o.ipopt_print_level, "Ipopt's print level")
+      ->check(cli::integerIn(0, 12));
+  app.add_option("--guess", o.guess, "naive or static initial guess (default naive)")
+      ->check(cli::oneOf({"naive", "static"}));
+  app.add_option(
+      "--data", o.data_dir,
+      "the recorded trial (data/stoop2) or the data folder holding it, for recorded.csv");
+  app.add_option("--compare-with", o.compare_with, "plot against the results in DIR");
+  app.add_option("--lumbar-coupling", o.lumbar_coupling,
+                 "the lumbar coupling as a row of the dynamics or at the nodes (default dynamics)")
+      ->check(cli::oneOf({"dynamics", "nodes"}));
+  app.add_flag("--authors-boundary-conditions", o.authors_boundary_conditions,
+               "the boundary conditions of the authors' solution files");
 }
 
 /// Reads a solution written by a previous run (nodes.csv) as a warm start. A
@@ -114,7 +160,14 @@ double l5s1Moment(const LiftShootingSystem& system, int phase, const LiftNodeSta
 
 /// The recorded subject's lift (inverse dynamics of the stoop2 trial) as
 /// recorded.csv for the comparison plots; skipped with a note without the data.
-void writeRecordedLift(const std::string& data_dir, const std::string& path) {
+void writeRecordedLift(const std::string& data_option, const std::string& path) {
+  std::string data_dir;
+  try {
+    data_dir = findTrialDirectory(data_option);
+  } catch (const RigidBodyDynamics::Errors::RBDLInvalidFileError& e) {
+    std::cout << "No recorded trial (" << e.what() << "): recorded.csv not written\n";
+    return;
+  }
   if (!std::filesystem::exists(data_dir + "/q_stoop2.csv")) {
     std::cout << "No recorded trial at " << data_dir << " (--data): recorded.csv not written\n";
     return;
@@ -139,75 +192,33 @@ void writeRecordedLift(const std::string& data_dir, const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string case_name = "human", solver = "ipopt", out_dir, warm_start, compare_with, formulation;
-  std::string data_dir = "../shared/data/stoop2";
+  StudyOptions o;
+  CLI::App app(
+      "Predicts the stoop lift of the 15 kg box by optimal control, with or without the "
+      "exoskeleton.",
+      "lift-study");
+  sinew::cli::addCommonOptions(app);
+  addOptions(app, o);
+  if (const int status = sinew::cli::parse(app, argc, argv); status >= 0) return status;
+  std::string case_name = o.case_name, solver = o.solver, out_dir = o.out_dir,
+              warm_start = o.warm_start, compare_with = o.compare_with, formulation = o.formulation,
+              data_dir = o.data_dir;
   LiftOcpSettings settings;
   ocp::SolverOptions solver_options;
-  double cost_scale = 0.;  // 0: the solver's default
-  bool plots = true, quick = false, static_guess = false, tolerance_given = false,
-       intervals_given = false, max_iterations_given = false;
+  double cost_scale = o.cost_scale;  // 0: the solver's default
+  const bool plots = !o.no_plots, quick = o.quick, static_guess = o.guess == "static",
+             tolerance_given = o.tolerance > 0., intervals_given = !o.intervals.empty(),
+             max_iterations_given = o.max_iterations > 0;
+  if (intervals_given)
+    for (size_t p = 0; p < 3; ++p)
+      settings.intervals[p] = o.intervals[p];
+  if (tolerance_given) settings.tolerance = o.tolerance;
+  if (max_iterations_given) solver_options.max_iterations = o.max_iterations;
+  if (o.time_limit > 0.) solver_options.max_seconds = o.time_limit;
+  if (o.ipopt_print_level >= 0) solver_options.ipopt_print_level = o.ipopt_print_level;
+  settings.formulation.lumbar_coupling_in_dynamics = o.lumbar_coupling == "dynamics";
+  if (o.authors_boundary_conditions) settings.formulation.authors_boundary_conditions = true;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
-      const bool has_value = i + 1 < argc;
-      if (arg == "--case" && has_value)
-        case_name = argv[++i];
-      else if (arg == "--solver" && has_value)
-        solver = argv[++i];
-      else if (arg == "--formulation" && has_value) {
-        formulation = argv[++i];
-        if (formulation != "full" && formulation != "compact")
-          return usage("--formulation takes 'full' or 'compact', got '" + formulation + "'");
-      } else if (arg == "--quick")
-        quick = true;
-      else if (arg == "--intervals" && has_value) {
-        intervals_given = true;
-        std::stringstream list(argv[++i]);
-        std::string item;
-        for (int p = 0; p < 3; ++p) {
-          if (!std::getline(list, item, ',')) return usage("--intervals needs N1,N2,N3");
-          settings.intervals[static_cast<size_t>(p)] =
-              static_cast<int>(parseNumber(arg, item.c_str()));
-        }
-      } else if (arg == "--tolerance" && has_value) {
-        settings.tolerance = parseNumber(arg, argv[++i]);
-        tolerance_given = true;
-      } else if (arg == "--max-iterations" && has_value) {
-        solver_options.max_iterations = static_cast<int>(parseNumber(arg, argv[++i]));
-        max_iterations_given = true;
-      } else if (arg == "--cost-scale" && has_value) {
-        cost_scale = parseNumber(arg, argv[++i]);
-        if (!(cost_scale > 0.) || !std::isfinite(cost_scale))
-          return usage("--cost-scale takes a positive number, got '" + std::string(argv[i]) + "'");
-      } else if (arg == "--time-limit" && has_value)
-        solver_options.max_seconds = parseNumber(arg, argv[++i]);
-      else if (arg == "--warm-start" && has_value)
-        warm_start = argv[++i];
-      else if (arg == "--out" && has_value)
-        out_dir = argv[++i];
-      else if (arg == "--no-plots")
-        plots = false;
-      else if (arg == "--ipopt-print-level" && has_value)
-        solver_options.ipopt_print_level = static_cast<int>(parseNumber(arg, argv[++i]));
-      else if (arg == "--guess" && has_value) {
-        const std::string kind = argv[++i];
-        if (kind != "naive" && kind != "static")
-          return usage("--guess takes 'naive' or 'static', got '" + kind + "'");
-        static_guess = kind == "static";
-      } else if (arg == "--data" && has_value)
-        data_dir = argv[++i];
-      else if (arg == "--compare-with" && has_value)
-        compare_with = argv[++i];
-      else if (arg == "--lumbar-coupling" && has_value) {
-        const std::string where = argv[++i];
-        if (where != "dynamics" && where != "nodes")
-          return usage("--lumbar-coupling takes 'dynamics' or 'nodes', got '" + where + "'");
-        settings.formulation.lumbar_coupling_in_dynamics = where == "dynamics";
-      } else if (arg == "--authors-boundary-conditions")
-        settings.formulation.authors_boundary_conditions = true;
-      else
-        return usage("unknown or incomplete argument '" + arg + "'");
-    }
     settings.which = parseCase(case_name);
     // --quick: RKF45 1e-6 instead of the paper's 1e-8 (unless --tolerance is
     // given), on the paper's grid. Coarser grids (3/3/3, 5/4/5, 8/6/8) stalled at

@@ -55,13 +55,10 @@ class JsonObject {
   std::vector<JsonObject> children_;
 };
 
-/// A finite number given to a command-line option; throws
-/// RBDLInvalidParameterError naming the option and the text otherwise.
-double parseNumber(const std::string& option, const char* text);
-
-/// Runs the plotting script (examples/lift/tools/plot_lift.py) with Debian's
-/// /usr/bin/python3: `plot_lift.py <kind> <folder> [extra...]`. Returns false (with a
-/// message on stderr) when python3 or matplotlib is missing or the script fails.
+/// Runs the plotting script (share/sinew/scripts/plot_lift.py when installed,
+/// else examples/lift/tools/plot_lift.py) with Debian's /usr/bin/python3:
+/// `plot_lift.py <kind> <folder> [extra...]`. Returns false (with a message on
+/// stderr) when python3 or matplotlib is missing or the script fails.
 bool runPlotScript(const std::string& kind, const std::string& folder,
                    const std::vector<std::string>& extra = {});
 
