@@ -22,7 +22,7 @@ using sinew_test::errorMessage;
 
 namespace {
 
-const std::string kSolutions = std::string(SINEW_LIFT_DATA_DIR) + "/authors-solutions";
+const std::string kSolutions = std::string(SINEW_DATA_DIR) + "/authors-solutions";
 
 std::string folder(Case which) {
   return kSolutions + (which == Case::HumanOnly ? "/human" : "/exo");
