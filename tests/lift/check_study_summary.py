@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Schema check of lift-study's summary.json (issue keys, types, convergence).
+"""Schema check of lift-study's summary.json (issue keys, types, convergence, validity).
 
-    check_study_summary.py FOLDER [--require-converged]
+    check_study_summary.py FOLDER [--require-converged] [--require-valid] [--starts N]
 """
 import json
 import math
@@ -14,7 +14,12 @@ COMMON = {
     "kkt_residual": (int, float), "phase_durations_s": list,
     "peak_lumbar_flexion_deg": (int, float), "peak_l5s1_extension_moment_Nm": (int, float),
     "peak_knee_flexion_deg": (int, float), "peak_hip_flexion_deg": (int, float),
-    "peak_knee_torque_Nm": (int, float), "formulation": str,
+    "peak_knee_torque_Nm": (int, float), "formulation": str, "validity": dict, "start": str,
+}
+VALIDITY = {
+    "valid": bool, "lowest_box_point_above_floor_m": (int, float),
+    "lowest_body_point_above_floor_m": (int, float), "joint_angles": dict,
+    "passive_share_of_peak_torque": dict, "nodes_on_bounds": dict, "failures": dict,
 }
 EXO = {
     "hip_motor_rotation_range_deg": (int, float), "lumbar_motor_rotation_range_deg": (int, float),
@@ -63,6 +68,28 @@ def main():
             if not isinstance(entry, dict) or any(
                     k not in entry for k in ("normal_N", "shear_N", "moment_Nm")):
                 fail("%s: interaction.%s needs normal_N, shear_N, moment_Nm" % (path, segment))
+    validity = summary["validity"]
+    for key, kind in VALIDITY.items():
+        if not isinstance(validity.get(key), kind):
+            fail("%s: validity.%s is missing or has the wrong type" % (path, key))
+    if validity["valid"] != (len(validity["failures"]) == 0):
+        fail("%s: validity.valid disagrees with its failures" % path)
+    for joint in ("hip", "knee", "ankle", "lumbar", "neck", "shoulder", "elbow", "wrist"):
+        if joint not in validity["joint_angles"]:
+            fail("%s: validity.joint_angles lacks '%s'" % (path, joint))
+    if "--require-valid" in sys.argv[2:] and not validity["valid"]:
+        fail("%s: physically invalid: %s" % (path, "; ".join(validity["failures"].values())))
+    if "--starts" in sys.argv[2:]:
+        count = int(sys.argv[sys.argv.index("--starts") + 1])
+        starts = summary.get("starts")
+        if not isinstance(starts, dict) or starts.get("best") not in starts:
+            fail("%s: expected a 'starts' object naming the best start" % path)
+        outcomes = [k for k in starts if k != "best"]
+        if len(outcomes) != count:
+            fail("%s: expected %d starts, got %d" % (path, count, len(outcomes)))
+        for name in outcomes:
+            if not os.path.exists(os.path.join(folder, "starts", name + ".log")):
+                fail("%s: missing the log of start '%s'" % (folder, name))
     if "--require-converged" in sys.argv[2:]:
         if not summary["converged"]:
             fail("%s: not converged (violation %g, KKT residual %g)" % (
@@ -73,8 +100,9 @@ def main():
     for name in ("trajectory.csv", "nodes.csv"):
         if not os.path.exists(os.path.join(folder, name)):
             fail("%s: missing %s" % (folder, name))
-    print("summary.json of %s: schema ok%s" % (
-        folder, ", converged" if summary["converged"] else ", not converged"))
+    print("summary.json of %s: schema ok%s%s" % (
+        folder, ", converged" if summary["converged"] else ", not converged",
+        ", valid" if validity["valid"] else ", INVALID"))
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@
 #include "lift/authors_solution.h"
 #include "lift/lift_ocp.h"
 #include "lift/simulation.h"
+#include "lift/validity.h"
 
 #include <rbdl/rbdl_errors.h>
 
@@ -36,6 +37,7 @@ LiftFormulation authorsFormulation(Case which) {
   f.lumbar_coupling_in_dynamics = false;
   f.authors_boundary_conditions = true;
   f.floor_rows = false;
+  f.physiological_ranges = false;
   f.wrist_passive_scale = which == Case::WithExo ? 1. : 0.;
   return f;
 }
@@ -211,8 +213,8 @@ void expectAuthorsRowsHold(Case which, double tolerance) {
         worst = violation, where = "node " + std::to_string(k) + " row " + std::to_string(r);
     }
   }
-  EXPECT_LT(worst, tolerance) << caseName(which) << ": largest scaled violation " << worst
-                            << " at " << where;
+  EXPECT_LT(worst, tolerance) << caseName(which) << ": largest scaled violation " << worst << " at "
+                              << where;
 }
 
 // The human-only solution agrees with this model less closely than the exo one
@@ -225,6 +227,103 @@ TEST(AuthorsSolution, AuthorsVariantRowsHoldAtTheHumanOnlySolution) {
 
 TEST(AuthorsSolution, AuthorsVariantRowsHoldAtTheExoSolution) {
   expectAuthorsRowsHold(Case::WithExo, 1e-4);
+}
+
+/// The validity checks of a solution of `nlp`'s problem, sampled 10 times per interval.
+ValidityReport validityOf(AuthorsNlp& nlp, const ocp::ShootingTrajectory& t) {
+  std::vector<SolutionSample> samples;
+  for (int k = 0; k < nlp.problem.intervalCount(); ++k) {
+    const int phase = nlp.problem.nodeInfo(k, t.durations).phase;
+    const auto states = nlp.problem.integrateInterval(t, k, 10);
+    for (int i = 0; i < 10; ++i) {
+      const double w = i / 10.;
+      const VectorNd& x = states[static_cast<size_t>(i)].second;
+      const int n = static_cast<int>(x.size() / 2);
+      samples.push_back({states[static_cast<size_t>(i)].first, phase, x.head(n), x.tail(n),
+                         (1. - w) * t.controls[static_cast<size_t>(k)] +
+                             w * t.controls[static_cast<size_t>(k) + 1]});
+    }
+  }
+  NodeBounds b;
+  b.states = t.states, b.controls = t.controls, b.durations = t.durations;
+  const ocp::NodeInfo info = nlp.problem.nodeInfo(1, t.durations);
+  nlp.system.stateBounds(info, b.state_lower, b.state_upper);
+  nlp.system.controlBounds(info, b.control_lower, b.control_upper);
+  for (Eigen::Index i = 0; i < b.state_lower.size(); ++i)
+    b.state_names.push_back("x" + std::to_string(i));
+  for (Eigen::Index i = 0; i < b.control_lower.size(); ++i)
+    b.control_names.push_back(i < 18 ? "u_a" + std::to_string(i) : "u_motor" + std::to_string(i));
+  for (const ocp::PhaseSpec& p : nlp.problem.phases())
+    b.duration_lower.push_back(p.min_duration), b.duration_upper.push_back(p.max_duration);
+  return checkValidity(nlp.system.model(), nlp.system.muscles(), samples, b);
+}
+
+std::string failuresOf(const ValidityReport& r) {
+  std::string all;
+  for (const std::string& f : r.failures)
+    all += f + "; ";
+  return all;
+}
+
+// The authors' optima pass every check but one: their human-only wrist reaches
+// 46 degrees of ulnar deviation, beyond the clinical 30 (+10) degrees (their
+// wrist bound is 60 degrees; the default formulation bounds it at 40).
+TEST(AuthorsSolution, PassesTheValidityChecksButTheHumanOnlyWrist) {
+  for (Case which : {Case::HumanOnly, Case::WithExo}) {
+    AuthorsNlp nlp(which);
+    const ValidityReport r = validityOf(nlp, nlp.solution.trajectory);
+    if (which == Case::HumanOnly) {
+      ASSERT_EQ(r.failures.size(), 1u) << failuresOf(r);
+      EXPECT_EQ(r.failures[0].rfind("wrist ulnar deviation reaches 46.2 deg", 0), 0u);
+    } else {
+      EXPECT_TRUE(r.valid()) << caseName(which) << ": " << failuresOf(r);
+    }
+    EXPECT_GT(r.lowest_box_point_m, -1e-3) << caseName(which);
+    EXPECT_GT(r.lowest_body_point_m, 0.) << caseName(which);
+    ASSERT_EQ(r.joints.size(), physiologicalRanges().size());
+  }
+}
+
+// Each check fails where it should: the box lowered 0.3 m in phase 3 (with the
+// hand, so that only the floor check changes), a hip flexed past 130 degrees,
+// a muscle activation held on its upper bound at every node.
+TEST(AuthorsSolution, ValidityChecksNameWhatFails) {
+  AuthorsNlp nlp(Case::HumanOnly);
+  const Coordinates& c = nlp.system.model().coordinates();
+  ocp::ShootingTrajectory lowered = nlp.solution.trajectory;
+  for (size_t k = 27; k < lowered.states.size(); ++k)
+    lowered.states[k][c.box_z] -= 0.3;
+  std::vector<SolutionSample> samples;
+  for (size_t k = 0; k < lowered.states.size(); ++k) {
+    const VectorNd& x = lowered.states[k];
+    samples.push_back({static_cast<double>(k),
+                       k < 15   ? 0
+                       : k < 27 ? 1
+                                : 2,
+                       x.head(15), x.tail(15), lowered.controls[k]});
+  }
+  NodeBounds none;
+  const LiftMuscles& muscles = nlp.system.muscles();
+  ValidityReport r = checkValidity(nlp.system.model(), muscles, samples, none);
+  ASSERT_FALSE(r.valid());
+  EXPECT_NE(failuresOf(r).find("the box goes"), std::string::npos) << failuresOf(r);
+  EXPECT_LT(r.lowest_box_point_m, -0.1);
+
+  for (SolutionSample& s : samples)
+    s.q[c.hip] = std::min(s.q[c.hip], -140. * M_PI / 180.);
+  r = checkValidity(nlp.system.model(), muscles, samples, none);
+  EXPECT_NE(failuresOf(r).find("hip flexion reaches 140 deg"), std::string::npos) << failuresOf(r);
+
+  NodeBounds pinned;
+  pinned.controls.assign(43, VectorNd::Ones(18));
+  pinned.control_lower = VectorNd::Zero(18), pinned.control_upper = VectorNd::Ones(18);
+  for (int m = 0; m < 18; ++m)
+    pinned.control_names.push_back("u_" + std::to_string(m));
+  r = checkValidity(nlp.system.model(), muscles, samples, pinned);
+  EXPECT_NE(failuresOf(r).find("u_0 sits on its upper bound at 43 of 43 nodes"), std::string::npos)
+      << failuresOf(r);
+  EXPECT_THROW(checkValidity(nlp.system.model(), muscles, {}, none),
+               RigidBodyDynamics::Errors::RBDLInvalidParameterError);
 }
 
 }  // namespace

@@ -3,11 +3,13 @@
 
 #include "lift/analysis.h"
 #include "lift/simulation.h"
+#include "lift/validity.h"
 
 #include <rbdl/Derivatives.h>
 #include <rbdl/rbdl_errors.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -579,6 +581,19 @@ void LiftShootingSystem::stateBounds(const ocp::NodeInfo&, VectorNd& lower, Vect
     const double* b = i < offset ? kExoBounds[i] : kHumanBounds[i - offset];
     lower[i] = b[0], upper[i] = b[1], lower[n + i] = -b[2], upper[n + i] = b[2];
   }
+  if (!formulation_.physiological_ranges) return;
+  const Coordinates& c = lift_.coordinates();
+  const std::array<int, 9> joints = c.actuatedHumanJoints();
+  for (const JointRange& r : physiologicalRanges()) {
+    const std::string name = r.joint;
+    if (name == "lumbar") continue;  // a range of the sum; each joint's own bound is tighter
+    const auto& names = LiftMuscles::jointNames();
+    const size_t j = static_cast<size_t>(
+        std::find_if(names.begin(), names.end(), [&](const char* x) { return name == x; }) -
+        names.begin());
+    const int i = joints.at(j);
+    lower[i] = std::max(lower[i], r.lower), upper[i] = std::min(upper[i], r.upper);
+  }
 }
 
 void LiftShootingSystem::controlBounds(const ocp::NodeInfo&, VectorNd& lower,
@@ -596,10 +611,28 @@ VectorNd LiftShootingSystem::stateScale() const {
 
 ocp::ShootingTrajectory liftInitialGuess(const ocp::MultipleShootingProblem& problem,
                                          const LiftModel& lift, bool static_activations) {
+  LiftGuess guess;
+  guess.kind = static_activations ? LiftGuess::Kind::Static : LiftGuess::Kind::Naive;
+  return liftInitialGuess(problem, lift, guess);
+}
+
+ocp::ShootingTrajectory liftInitialGuess(const ocp::MultipleShootingProblem& problem,
+                                         const LiftModel& lift, const LiftGuess& spec) {
   const LiftMuscles muscles(lift);
-  std::vector<double> durations;
-  for (const ocp::PhaseSpec& p : problem.phases())
-    durations.push_back(p.duration_guess);
+  std::vector<double> durations = spec.durations;
+  if (durations.empty())
+    for (const ocp::PhaseSpec& p : problem.phases())
+      durations.push_back(p.duration_guess);
+  if (durations.size() != problem.phases().size() ||
+      std::any_of(durations.begin(), durations.end(), [](double h) { return !(h > 0.); })) {
+    std::ostringstream msg;
+    msg << "liftInitialGuess: expected " << problem.phases().size()
+        << " positive phase durations, got " << durations.size();
+    throw Errors::RBDLInvalidParameterError(msg.str());
+  }
+  if (spec.kind == LiftGuess::Kind::Recorded && !spec.trial)
+    throw Errors::RBDLInvalidParameterError(
+        "liftInitialGuess: a guess from the recorded motion needs the recorded trial");
   const int n = static_cast<int>(lift.dofCount());
   const int nu = LiftMuscles::kMtgCount + (lift.hasExo() ? 2 : 0);
   ocp::ShootingTrajectory guess;
@@ -607,26 +640,40 @@ ocp::ShootingTrajectory liftInitialGuess(const ocp::MultipleShootingProblem& pro
   for (int k = 0; k < problem.nodeCount(); ++k) {
     const ocp::NodeInfo info = problem.nodeInfo(k, durations);
     // Map node time onto the recorded time line phase by phase (phase 3 compressed).
+    const int phase = info.phase;
     const double fraction =
         info.index_in_phase /
-        static_cast<double>(problem.phases()[static_cast<size_t>(info.phase)].intervals);
-    const int phase = info.phase;
-    const double recorded =
-        kEventTimes[phase] + fraction * (kEventTimes[phase + 1] - kEventTimes[phase]);
-    int e = 0;
-    while (e < 2 && recorded > kEventTimes[e + 1])
-      ++e;
-    const double w = (recorded - kEventTimes[e]) / (kEventTimes[e + 1] - kEventTimes[e]);
-    VectorNd pose(15);
-    for (int i = 0; i < 15; ++i)
-      pose[i] = (1. - w) * kEventPoses[e][i] + w * kEventPoses[e + 1][i];
+        static_cast<double>(problem.phases()[static_cast<size_t>(phase)].intervals);
+    const double recorded_duration = kEventTimes[phase + 1] - kEventTimes[phase];
+    const double recorded = kEventTimes[phase] + fraction * recorded_duration;
+    VectorNd pose(15), rates = VectorNd::Zero(15);
+    if (spec.kind == LiftGuess::Kind::Recorded) {
+      // Linear between the trial's samples (constant rate).
+      const VectorNd& time = spec.trial->time;
+      const double dt = time[1] - time[0];
+      const int last = spec.trial->rows() - 1;
+      const int row = std::min(last - 1, std::max(0, static_cast<int>(recorded / dt)));
+      const double w = std::min(1., std::max(0., (recorded - time[row]) / dt));
+      pose = (1. - w) * spec.trial->lumpedQ(row) + w * spec.trial->lumpedQ(row + 1);
+      rates = ((1. - w) * spec.trial->lumpedQDot(row) + w * spec.trial->lumpedQDot(row + 1)) *
+              (recorded_duration / durations[static_cast<size_t>(phase)]);
+    } else {
+      int e = 0;
+      while (e < 2 && recorded > kEventTimes[e + 1])
+        ++e;
+      const double w = (recorded - kEventTimes[e]) / (kEventTimes[e + 1] - kEventTimes[e]);
+      for (int i = 0; i < 15; ++i)
+        pose[i] = (1. - w) * kEventPoses[e][i] + w * kEventPoses[e + 1][i];
+    }
     VectorNd q = lift.fromHumanOnly(pose);
     if (lift.hasExo()) q = k == 0 ? lift.startPose() : lift.exoGuess(q);
     VectorNd x = VectorNd::Zero(2 * n);
     x.head(n) = q;
+    x.tail(n) = lift.fromHumanOnly(rates);
+    if (lift.hasExo()) x.segment(n, lift.coordinates().box_x).setZero();  // exo rates
     VectorNd u = VectorNd::Zero(nu);
     u.head(LiftMuscles::kMtgCount).setConstant(0.1);
-    if (static_activations) {
+    if (spec.kind == LiftGuess::Kind::Static) {
       // Hold the node's pose: the activations of its static inverse dynamics
       // (clipped to [0, 1]); poses the constraints cannot hold keep 0.1.
       try {

@@ -7,20 +7,33 @@
 //              [--cost-scale C] [--warm-start DIR] [--out DIR] [--no-plots]
 //              [--lumbar-coupling dynamics|nodes] [--authors-boundary-conditions]
 //              [--data DIR] [--compare-with DIR] [--ipopt-print-level N]
-//              [--guess naive|static] [--help] [--version]
+//              [--guess naive|static] [--starts LIST] [--authors-formulation]
+//              [--no-floor-rows] [--wrist-passive-scale S] [--threads N]
+//              [--help] [--version]
+//
+// Without --quick or --warm-start it solves the problem from several initial
+// guesses (--starts), one process per start, over the machine's cores, keeps
+// every start's outcome in starts/ and reports the best converged,
+// physically valid optimum (validity.h).
 #include "lift/analysis.h"
 #include "lift/compact_ocp.h"
 #include "lift/data_paths.h"
 #include "lift/lift_ocp.h"
 #include "lift/output.h"
 #include "lift/simulation.h"
+#include "lift/authors_solution.h"
+#include "lift/validity.h"
 
 #include <ocp/nlp.h>
 #include <rbdl/rbdl_errors.h>
 
 #include "sinew_cli.h"
 
+#include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <map>
+#include <thread>
 #include <filesystem>
 #include <cmath>
 #include <cstdlib>
@@ -28,12 +41,20 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
 using namespace sinew::lift;
 using namespace sinew;
 using RigidBodyDynamics::Model;
 using RigidBodyDynamics::Math::Vector3d;
+
+extern char** environ;
 
 namespace {
 
@@ -50,7 +71,18 @@ struct StudyOptions {
   int max_iterations = 0;                  // 0: the solver's default
   int ipopt_print_level = -1;              // -1: the solver's default
   bool quick = false, no_plots = false, authors_boundary_conditions = false;
+  bool authors_formulation = false, no_floor_rows = false, authors_joint_bounds = false;
+  double wrist_passive_scale = -1.;  // < 0: the formulation's default
+  std::vector<std::string> starts;   // empty: kDefaultStarts, or one start with --quick
+  std::string start;                 // one start run in this process (the multi-start's child)
+  int threads = 0;                   // 0: 2, or 1 per start when starts run concurrently
 };
+
+/// The starts of a multi-start: the paper's guess with its phase durations,
+/// with shorter ones, the static-equilibrium guess and the recorded motion.
+const std::vector<std::string> kDefaultStarts = {"naive", "naive-short", "static", "recorded"};
+const std::vector<std::string> kKnownStarts = {"naive",  "naive-short", "naive-long",
+                                               "static", "recorded",    "authors"};
 
 /// Intervals of one phase at most: bounds the problem's size (and memory) well
 /// above the grids the study uses.
@@ -92,6 +124,26 @@ void addOptions(CLI::App& app, StudyOptions& o) {
       ->check(cli::oneOf({"dynamics", "nodes"}));
   app.add_flag("--authors-boundary-conditions", o.authors_boundary_conditions,
                "the boundary conditions of the authors' solution files");
+  app.add_flag("--authors-formulation", o.authors_formulation,
+               "the authors' formulation: their boundary rows, the lumbar coupling at the nodes, "
+               "no floor rows, their wrist (passive torque with the exo)");
+  app.add_flag("--no-floor-rows", o.no_floor_rows,
+               "leave out the rows that keep the body and the box above the floor");
+  app.add_flag("--authors-joint-bounds", o.authors_joint_bounds,
+               "the authors' joint-angle bounds instead of the physiological ranges");
+  app.add_option("--wrist-passive-scale", o.wrist_passive_scale,
+                 "passive torque scale of the wrist MTGs (default 0)")
+      ->check(cli::nonNegativeNumber());
+  app.add_option("--starts", o.starts,
+                 "initial guesses of the multi-start, from naive, naive-short, naive-long, static, "
+                 "recorded, authors (default naive,naive-short,static,recorded; naive with "
+                 "--quick or --warm-start)")
+      ->delimiter(',')
+      ->check(cli::oneOf(kKnownStarts));
+  app.add_option("--start", o.start, "solve from one of the --starts guesses in this process")
+      ->check(cli::oneOf(kKnownStarts));
+  app.add_option("--threads", o.threads, "threads integrating the shooting intervals")
+      ->check(cli::integerIn(1, 64));
 }
 
 /// Reads a solution written by a previous run (nodes.csv) as a warm start. A
@@ -189,6 +241,674 @@ void writeRecordedLift(const std::string& data_option, const std::string& path) 
   writeCsv(path, header, rows);
 }
 
+/// One NLP of the study, set up from the options.
+struct Study {
+  LiftOcpSettings settings;
+  std::string solver, formulation;
+  bool compact = false;
+  std::unique_ptr<CompactLiftSystem> compact_system;
+  std::unique_ptr<LiftShootingSystem> full_system;
+  std::unique_ptr<ocp::MultipleShootingProblem> problem;
+  ocp::SolverOptions solver_options;
+  double cost_unit = 1.;  // the solvers see the cost divided by this
+
+  const ocp::ShootingSystem& system() const {
+    return compact ? static_cast<const ocp::ShootingSystem&>(*compact_system) : *full_system;
+  }
+  /// The system in the spec model's coordinates (the compact one's full system).
+  const LiftShootingSystem& specSystem() const {
+    return compact ? compact_system->fullSystem() : *full_system;
+  }
+  int fullStateSize() const { return 2 * static_cast<int>(specSystem().model().dofCount()); }
+};
+
+/// The formulation the options choose: the default (physically valid), or the
+/// authors' with --authors-formulation, then the single switches.
+LiftFormulation formulationOf(const StudyOptions& o, Case which) {
+  LiftFormulation f;
+  if (o.authors_formulation) {
+    f.authors_boundary_conditions = true;
+    f.lumbar_coupling_in_dynamics = false;
+    f.floor_rows = false;
+    f.physiological_ranges = false;
+    f.wrist_passive_scale = which == Case::WithExo ? 1. : 0.;
+  }
+  if (o.lumbar_coupling == "nodes") f.lumbar_coupling_in_dynamics = false;
+  if (o.authors_boundary_conditions) f.authors_boundary_conditions = true;
+  if (o.no_floor_rows) f.floor_rows = false;
+  if (o.authors_joint_bounds) f.physiological_ranges = false;
+  if (o.wrist_passive_scale >= 0.) f.wrist_passive_scale = o.wrist_passive_scale;
+  return f;
+}
+
+Study setUp(const StudyOptions& o) {
+  Study s;
+  s.settings.which = parseCase(o.case_name);
+  s.solver = o.solver;
+  s.settings.formulation = formulationOf(o, s.settings.which);
+  // --quick: RKF45 1e-6 instead of the paper's 1e-8 (unless --tolerance is
+  // given), on the paper's grid. Coarser grids (3/3/3, 5/4/5, 8/6/8) stalled at
+  // infeasible points from the naive guess; tolerances above 1e-6 make the NLP
+  // functions noisy through the adaptive step sequence and Ipopt stalls.
+  s.settings.tolerance = o.tolerance > 0. ? o.tolerance : o.quick ? 1e-6 : 1e-8;
+  if (o.threads > 0) s.settings.threads = o.threads;
+  // SLSQP is dense: it solves the compact formulation unless told otherwise.
+  s.formulation = !o.formulation.empty() ? o.formulation : o.solver == "slsqp" ? "compact" : "full";
+  s.compact = s.formulation == "compact";
+  if (!o.intervals.empty())
+    for (size_t p = 0; p < 3; ++p)
+      s.settings.intervals[p] = o.intervals[p];
+  else if (s.compact)
+    s.settings.intervals = kCompactIntervals;
+  if (o.max_iterations > 0) s.solver_options.max_iterations = o.max_iterations;
+  // SLSQP's iterations are NLopt's function evaluations (line-search trials included).
+  else if (o.solver == "slsqp")
+    s.solver_options.max_iterations = 20000;
+  if (o.time_limit > 0.) s.solver_options.max_seconds = o.time_limit;
+  if (o.ipopt_print_level >= 0) s.solver_options.ipopt_print_level = o.ipopt_print_level;
+  if (s.compact)
+    s.compact_system = std::make_unique<CompactLiftSystem>(s.settings.which, s.settings.intervals,
+                                                           s.settings.formulation);
+  else
+    s.full_system = std::make_unique<LiftShootingSystem>(s.settings.which, s.settings.intervals,
+                                                         s.settings.formulation);
+  ocp::ShootingOptions shooting;
+  shooting.integrator.absolute_tolerance = shooting.integrator.relative_tolerance =
+      s.settings.tolerance;
+  shooting.threads = s.settings.threads;
+  const std::vector<ocp::PhaseSpec> phases = liftPhases(s.settings);
+  // SLSQP's quasi-Newton matrix starts as the identity; unscaled, the cost's
+  // curvature in the activations is 0.07 of it and SLSQP stalls far from the
+  // optimum. Divided by half that curvature (at the guessed durations), the
+  // activations' block starts at twice the identity. Ipopt: unscaled.
+  double cost_scale = o.cost_scale;
+  if (cost_scale == 0. && o.solver == "slsqp") {
+    std::vector<double> durations;
+    std::vector<int> intervals;
+    for (const ocp::PhaseSpec& p : phases)
+      durations.push_back(p.duration_guess), intervals.push_back(p.intervals);
+    cost_scale = 0.5 * meanActivationCurvature(durations, intervals);
+  }
+  if (cost_scale > 0.) shooting.cost_scale = cost_scale;
+  s.cost_unit = shooting.cost_scale;
+  s.problem = std::make_unique<ocp::MultipleShootingProblem>(s.system(), phases, shooting);
+  return s;
+}
+
+/// The initial guess of a start, in the spec model's full states.
+ocp::ShootingTrajectory startGuess(const Study& s, const std::string& start,
+                                   const StudyOptions& o) {
+  const LiftModel& lift = s.specSystem().model();
+  if (start == "warm")
+    return readWarmStart(o.warm_start, *s.problem, lift, s.fullStateSize(),
+                         s.system().controlSize());
+  if (start == "authors") {
+    const AuthorsSolution a = loadAuthorsSolution(
+        findDataDirectory("authors-solutions/human/wholebodylifter2d.txt") +
+            (lift.hasExo() ? "/authors-solutions/exo" : "/authors-solutions/human"),
+        lift.which());
+    if (s.problem->nodeCount() != static_cast<int>(a.trajectory.states.size()))
+      throw RigidBodyDynamics::Errors::RBDLInvalidParameterError(
+          "--starts authors: the authors' solution has 43 nodes (the 15/12/15 grid); this grid "
+          "has " +
+          std::to_string(s.problem->nodeCount()));
+    return a.trajectory;
+  }
+  LiftGuess guess;
+  Stoop2Trial trial;
+  if (start == "static") guess.kind = LiftGuess::Kind::Static;
+  if (start == "naive-short") guess.durations = {1.2, 0.72, 1.0};
+  if (start == "naive-long") guess.durations = {1.75, 0.72, 1.55};
+  if (start == "recorded") {
+    trial = loadStoop2(findTrialDirectory(o.data_dir));
+    guess.kind = LiftGuess::Kind::Recorded, guess.trial = &trial;
+  }
+  return liftInitialGuess(*s.problem, lift, guess);
+}
+
+/// What a solve reports.
+struct SolveOutcome {
+  bool converged = false;
+  std::string message;
+  double iterations = 0., seconds = 0., cost = 0., violation = 0., kkt = 0.;
+};
+
+/// Solves from `guess`, printing a progress line per iteration; `trajectory`
+/// receives the solution in the spec model's full states.
+SolveOutcome solve(Study& s, ocp::ShootingTrajectory guess, const std::string& start,
+                   ocp::ShootingTrajectory& trajectory) {
+  if (s.compact)
+    for (VectorNd& x : guess.states)
+      x = s.compact_system->reducedState(x);
+  s.problem->setInitialGuess(guess);
+  std::cout << "Lift study, case " << caseName(s.settings.which) << ", solver " << s.solver << ", "
+            << s.formulation << " formulation: " << s.settings.intervals[0] << "/"
+            << s.settings.intervals[1] << "/" << s.settings.intervals[2] << " intervals, "
+            << s.problem->variableCount() << " variables, " << s.problem->constraintCount()
+            << " constraints, RKF45 tolerance " << s.settings.tolerance << ", start '" << start
+            << "', cost divided by " << s.cost_unit << "\n";
+  std::cout << " iter        cost    violation       step   time [s]" << std::endl;
+  const double cost_unit = s.cost_unit;
+  s.solver_options.progress = [cost_unit](const ocp::IterationInfo& it) {
+    std::cout << std::setw(5) << it.iteration << std::scientific << std::setprecision(4)
+              << std::setw(12) << it.objective * cost_unit << std::setw(13)
+              << it.constraint_violation << std::setw(11) << it.step << std::fixed
+              << std::setprecision(1) << std::setw(10) << it.seconds << std::endl;
+  };
+  const ocp::SolverResult r = ocp::solve(s.solver, *s.problem, s.solver_options);
+  trajectory = s.problem->decode(r.x);
+  if (s.compact) {
+    CompactLiftSystem reconstruction(*s.compact_system);
+    for (int k = 0; k < s.problem->nodeCount(); ++k) {
+      const int phase = s.problem->nodeInfo(k, trajectory.durations).phase;
+      trajectory.states[static_cast<size_t>(k)] =
+          reconstruction.fullState(phase, trajectory.states[static_cast<size_t>(k)]);
+    }
+  }
+  SolveOutcome out{r.converged,
+                   r.message,
+                   static_cast<double>(r.iterations),
+                   r.seconds,
+                   r.objective * cost_unit,
+                   r.max_constraint_violation,
+                   r.kkt_residual};
+  std::cout << std::defaultfloat << std::setprecision(6) << "Solver: " << r.message << "; "
+            << r.iterations << " iterations, " << r.seconds << " s; cost " << out.cost
+            << ", max violation " << out.violation << ", KKT residual " << out.kkt
+            << (r.converged ? " (converged)" : " (NOT converged)") << "\n";
+  return out;
+}
+
+/// The node states, controls and bounds of a solution, for the bound checks.
+NodeBounds nodeBoundsOf(const Study& s, const ocp::ShootingTrajectory& t) {
+  const LiftShootingSystem& system = s.specSystem();
+  NodeBounds b;
+  b.states = t.states, b.controls = t.controls, b.durations = t.durations;
+  const ocp::NodeInfo info = s.problem->nodeInfo(1, t.durations);
+  system.stateBounds(info, b.state_lower, b.state_upper);
+  system.controlBounds(info, b.control_lower, b.control_upper);
+  for (const std::string& n : system.model().coordinateNames())
+    b.state_names.push_back("q_" + n);
+  for (const std::string& n : system.model().coordinateNames())
+    b.state_names.push_back("qdot_" + n);
+  for (const JointMtg& m : system.muscles().mtgs()) {
+    std::string n = "u_" + m.name;
+    std::replace(n.begin(), n.end(), ' ', '_');
+    b.control_names.push_back(n);
+  }
+  if (system.model().hasExo())
+    b.control_names.insert(b.control_names.end(), {"u_hip_motor", "u_lumbar_motor"});
+  for (const ocp::PhaseSpec& p : s.problem->phases())
+    b.duration_lower.push_back(p.min_duration), b.duration_upper.push_back(p.max_duration);
+  return b;
+}
+
+/// The authors' converged solution of the case next to ours: writes
+/// authors.csv (their solution sampled as trajectory.csv is, integrated with
+/// the authors' formulation, columns t, phase, q_*, tau_*) and returns the cost
+/// ratio and the node joint-angle RMS difference. Nothing when the grid is not
+/// the authors' 15/12/15 or their files are not found.
+std::optional<JsonObject> authorsComparison(const Study& study, const ocp::ShootingTrajectory& t,
+                                            double cost, StagedFolder& out) {
+  JsonObject j;
+  const Case which = study.settings.which;
+  if (study.settings.intervals != std::array<int, 3>{15, 12, 15}) return std::nullopt;
+  std::string dir;
+  try {
+    dir = findDataDirectory("authors-solutions/human/wholebodylifter2d.txt") +
+          (which == Case::WithExo ? "/authors-solutions/exo" : "/authors-solutions/human");
+  } catch (const RigidBodyDynamics::Errors::RBDLInvalidFileError&) {
+    return std::nullopt;
+  }
+  const AuthorsSolution a = loadAuthorsSolution(dir, which);
+  LiftFormulation f;
+  f.lumbar_coupling_in_dynamics = false;
+  f.authors_boundary_conditions = true;
+  f.floor_rows = false;
+  f.physiological_ranges = false;
+  f.wrist_passive_scale = which == Case::WithExo ? 1. : 0.;
+  LiftShootingSystem system(which, study.settings.intervals, f);
+  ocp::MultipleShootingProblem problem(system, study.problem->phases());
+  const LiftModel& lift = system.model();
+  const std::vector<std::string> names = lift.coordinateNames();
+  std::vector<std::string> header = {"t", "phase"};
+  for (const char* prefix : {"q_", "tau_"})
+    for (const std::string& n : names)
+      header.push_back(prefix + n);
+  std::vector<std::vector<double>> rows;
+  constexpr int kSamples = 10;
+  for (int k = 0; k < problem.intervalCount(); ++k) {
+    const ocp::NodeInfo info = problem.nodeInfo(k, a.trajectory.durations);
+    const auto states = problem.integrateInterval(a.trajectory, k, kSamples);
+    for (int i = 0; i <= kSamples; ++i) {
+      if (i == kSamples && k + 1 < problem.intervalCount()) break;
+      const double w = static_cast<double>(i) / kSamples;
+      const VectorNd u = (1. - w) * a.trajectory.controls[static_cast<size_t>(k)] +
+                         w * a.trajectory.controls[static_cast<size_t>(k) + 1];
+      const LiftNodeState s =
+          system.accelerations(info.phase, states[static_cast<size_t>(i)].second, u);
+      std::vector<double> row = {states[static_cast<size_t>(i)].first,
+                                 static_cast<double>(info.phase + 1)};
+      row.insert(row.end(), s.q.data(), s.q.data() + s.q.size());
+      row.insert(row.end(), s.tau.data(), s.tau.data() + s.tau.size());
+      rows.push_back(row);
+    }
+  }
+  writeCsv(out.file("authors.csv"), header, rows);
+  // Node by node (the same grid: the same phase-normalised times).
+  double squares = 0.;
+  int count = 0;
+  for (size_t k = 0; k < t.states.size(); ++k)
+    for (int joint : lift.coordinates().actuatedHumanJoints()) {
+      const double d = (t.states[k][joint] - a.trajectory.states[k][joint]) * kDeg;
+      squares += d * d, ++count;
+    }
+  j.add("cost", a.objective)
+      .add("cost_ratio", cost / a.objective)
+      .add("phase_durations_s", a.durations)
+      .add("node_joint_angle_rms_difference_deg", std::sqrt(squares / count));
+  return j;
+}
+
+/// Writes nodes.csv, trajectory.csv, forces.csv, durations.csv, summary.json
+/// (with the validity checks and, for a multi-start, every start's outcome)
+/// and recorded.csv into `out`; prints the validity verdict.
+ValidityReport writeResults(const Study& study, const ocp::ShootingTrajectory& t,
+                            const SolveOutcome& r, const std::string& start, const StudyOptions& o,
+                            StagedFolder& out, const JsonObject* starts = nullptr) {
+  const ocp::MultipleShootingProblem& problem = *study.problem;
+  const int nx = study.fullStateSize(), nu = study.system().controlSize();
+  LiftShootingSystem evaluator(study.specSystem());
+  const LiftModel& lift = evaluator.model();
+  const Coordinates& c = lift.coordinates();
+  // Dense samples integrate the spec model (the compact system's full states).
+  ocp::MultipleShootingProblem full_problem(evaluator, problem.phases());
+  std::vector<std::string> header = {"phase", "node", "t"};
+  const std::vector<std::string> names = lift.coordinateNames();
+  for (const std::string& n : names)
+    header.push_back("q_" + n);
+  for (const std::string& n : names)
+    header.push_back("qdot_" + n);
+  for (const JointMtg& m : evaluator.muscles().mtgs()) {
+    std::string n = "a_" + m.name;
+    std::replace(n.begin(), n.end(), ' ', '_');
+    header.push_back(n);
+  }
+  if (lift.hasExo()) header.insert(header.end(), {"u_hip_motor", "u_lumbar_motor"});
+  std::vector<std::string> force_header = {"t"};
+  for (const std::string& n : names)
+    force_header.push_back("tau_" + n);
+  force_header.insert(
+      force_header.end(),
+      {"heel_x", "heel_z", "toe_z", "grip_x", "grip_z", "proximal_x", "weld_fx", "weld_fz",
+       "weld_my", "exo_pelvis_normal", "exo_pelvis_shear", "exo_pelvis_moment", "exo_thigh_normal",
+       "exo_thigh_shear", "exo_thigh_moment", "exo_trunk_normal", "exo_trunk_shear",
+       "exo_trunk_moment"});
+  std::vector<std::vector<double>> node_rows, force_rows;
+  for (int k = 0; k < problem.nodeCount(); ++k) {
+    const ocp::NodeInfo info = problem.nodeInfo(k, t.durations);
+    const VectorNd& x = t.states[static_cast<size_t>(k)];
+    const VectorNd& u = t.controls[static_cast<size_t>(k)];
+    const LiftNodeState s = evaluator.evaluateNode(info.phase, x, u);
+    std::vector<double> row = {static_cast<double>(info.phase + 1), static_cast<double>(k),
+                               info.time};
+    row.insert(row.end(), x.data(), x.data() + nx);
+    row.insert(row.end(), u.data(), u.data() + nu);
+    node_rows.push_back(row);
+    std::vector<double> frow = {info.time};
+    appendTorquesAndForces(s, frow);
+    force_rows.push_back(frow);
+  }
+
+  // Dense samples: each interval integrated from its node, `kSamples` per interval.
+  constexpr int kSamples = 10;
+  double peak_lumbar = -1e9, peak_l5s1 = 0., peak_knee = -1e9, peak_hip = -1e9,
+         peak_knee_torque = 0., hip_motor_min = 1e9, hip_motor_max = -1e9, lumbar_motor_min = 1e9,
+         lumbar_motor_max = -1e9, hip_motor_speed = 0., hip_motor_torque = 0.,
+         lumbar_motor_torque = 0.;
+  std::array<PlanarWrench, 3> peak_interaction;
+  LiftModel kinematics(lift.which());
+  Model& km = kinematics.mutableModel();
+  std::vector<LiftModel::NamedPoint> stick = lift.stickFigurePoints();
+  std::vector<std::string> trajectory_header = {"t", "phase"};
+  trajectory_header.insert(trajectory_header.end(), header.begin() + 3, header.end());
+  trajectory_header.insert(trajectory_header.end(), force_header.begin() + 1, force_header.end());
+  for (const LiftModel::NamedPoint& p : stick)
+    trajectory_header.insert(trajectory_header.end(), {"px_" + p.name, "pz_" + p.name});
+  std::vector<std::vector<double>> trajectory_rows;
+  std::vector<SolutionSample> samples;
+  for (int k = 0; k < problem.intervalCount(); ++k) {
+    const ocp::NodeInfo info = problem.nodeInfo(k, t.durations);
+    const auto states = full_problem.integrateInterval(t, k, kSamples);
+    const bool last_interval = k + 1 == problem.intervalCount();
+    for (int j = 0; j <= kSamples; ++j) {
+      if (j == kSamples && !last_interval) break;  // the next interval's first sample
+      const double w = static_cast<double>(j) / kSamples;
+      const VectorNd& x = states[static_cast<size_t>(j)].second;
+      const VectorNd u = (1. - w) * t.controls[static_cast<size_t>(k)] +
+                         w * t.controls[static_cast<size_t>(k) + 1];
+      const LiftNodeState s = evaluator.evaluateNode(info.phase, x, u);
+      const double time = states[static_cast<size_t>(j)].first;
+      samples.push_back({time, info.phase, s.q, s.qdot, u});
+      const PhaseForces& f = s.forces;
+      std::vector<double> row = {time, static_cast<double>(info.phase + 1)};
+      row.insert(row.end(), x.data(), x.data() + nx);
+      row.insert(row.end(), u.data(), u.data() + nu);
+      appendTorquesAndForces(s, row);
+      for (size_t p = 0; p < stick.size(); ++p) {
+        const Vector3d r3 =
+            CalcBodyToBaseCoordinates(km, s.q, stick[p].body, stick[p].point, p == 0);
+        row.insert(row.end(), {r3.x(), r3.z()});
+      }
+      trajectory_rows.push_back(row);
+      peak_lumbar = std::max(peak_lumbar, (s.q[c.lumbar1] + s.q[c.lumbar2]) * kDeg);
+      peak_l5s1 = std::min(peak_l5s1, l5s1Moment(evaluator, info.phase, s));
+      peak_knee = std::max(peak_knee, s.q[c.knee] * kDeg);
+      peak_hip = std::max(peak_hip, -s.q[c.hip] * kDeg);
+      if (std::fabs(s.tau[c.knee]) > std::fabs(peak_knee_torque)) peak_knee_torque = s.tau[c.knee];
+      if (lift.hasExo()) {
+        hip_motor_min = std::min(hip_motor_min, s.q[c.exo_hip_motor]);
+        hip_motor_max = std::max(hip_motor_max, s.q[c.exo_hip_motor]);
+        lumbar_motor_min = std::min(lumbar_motor_min, s.q[c.exo_lumbar_motor]);
+        lumbar_motor_max = std::max(lumbar_motor_max, s.q[c.exo_lumbar_motor]);
+        hip_motor_speed = std::max(hip_motor_speed, std::fabs(s.qdot[c.exo_hip_motor]) * kDeg);
+        const double th = kExoMotorPeakTorque * u[LiftMuscles::kMtgCount];
+        const double tl = kExoMotorPeakTorque * u[LiftMuscles::kMtgCount + 1];
+        if (std::fabs(th) > std::fabs(hip_motor_torque)) hip_motor_torque = th;
+        if (std::fabs(tl) > std::fabs(lumbar_motor_torque)) lumbar_motor_torque = tl;
+        for (int w3 = 0; w3 < 3; ++w3) {
+          PlanarWrench& p = peak_interaction[static_cast<size_t>(w3)];
+          const PlanarWrench& v = f.exo_interaction[static_cast<size_t>(w3)];
+          if (std::fabs(v.fx) > std::fabs(p.fx)) p.fx = v.fx;
+          if (std::fabs(v.fz) > std::fabs(p.fz)) p.fz = v.fz;
+          if (std::fabs(v.my) > std::fabs(p.my)) p.my = v.my;
+        }
+      }
+    }
+  }
+  writeCsv(out.file("nodes.csv"), header, node_rows);
+  writeCsv(out.file("trajectory.csv"), trajectory_header, trajectory_rows);
+  writeCsv(out.file("forces.csv"), force_header, force_rows);
+  writeCsv(out.file("durations.csv"), {"h1", "h2", "h3"}, {t.durations});
+
+  const ValidityReport validity =
+      checkValidity(lift, evaluator.muscles(), samples, nodeBoundsOf(study, t));
+  const LiftFormulation& f = study.settings.formulation;
+  JsonObject formulation;
+  formulation.add("floor_rows", f.floor_rows)
+      .add("physiological_ranges", f.physiological_ranges)
+      .add("authors_boundary_conditions", f.authors_boundary_conditions)
+      .add("lumbar_coupling_in_dynamics", f.lumbar_coupling_in_dynamics)
+      .add("wrist_passive_scale", f.wrist_passive_scale);
+  JsonObject s;
+  s.add("case", std::string(caseName(study.settings.which)))
+      .add("solver", study.solver)
+      .add("formulation", study.formulation)
+      .add("formulation_options", formulation)
+      .add("start", start)
+      .add("intervals", std::vector<double>{static_cast<double>(study.settings.intervals[0]),
+                                            static_cast<double>(study.settings.intervals[1]),
+                                            static_cast<double>(study.settings.intervals[2])})
+      .add("variables", static_cast<double>(problem.variableCount()))
+      .add("constraints", static_cast<double>(problem.constraintCount()))
+      .add("converged", r.converged)
+      .add("solver_message", r.message)
+      .add("iterations", r.iterations)
+      .add("solve_seconds", r.seconds)
+      .add("cost", r.cost)
+      .add("cost_scale", study.cost_unit)
+      .add("max_constraint_violation", r.violation)
+      .add("kkt_residual", r.kkt)
+      .add("phase_durations_s", t.durations)
+      .add("peak_lumbar_flexion_deg", peak_lumbar)
+      .add("peak_l5s1_extension_moment_Nm", peak_l5s1)
+      .add("peak_knee_flexion_deg", peak_knee)
+      .add("peak_hip_flexion_deg", peak_hip)
+      .add("peak_knee_torque_Nm", peak_knee_torque);
+  if (lift.hasExo()) {
+    JsonObject motor, interaction;
+    motor.add("hip", hip_motor_torque).add("lumbar", lumbar_motor_torque);
+    const char* segment[3] = {"pelvis", "thigh", "trunk"};
+    for (int w3 = 0; w3 < 3; ++w3) {
+      JsonObject p;
+      const PlanarWrench& v = peak_interaction[static_cast<size_t>(w3)];
+      p.add("normal_N", v.fx).add("shear_N", v.fz).add("moment_Nm", v.my);
+      interaction.add(segment[w3], p);
+    }
+    s.add("hip_motor_rotation_range_deg", (hip_motor_max - hip_motor_min) * kDeg)
+        .add("lumbar_motor_rotation_range_deg", (lumbar_motor_max - lumbar_motor_min) * kDeg)
+        .add("hip_motor_peak_speed_deg_s", hip_motor_speed)
+        .add("motor_peak_torque_Nm", motor)
+        .add("interaction", interaction);
+  }
+  s.add("validity", validity.toJson());
+  if (const std::optional<JsonObject> authors = authorsComparison(study, t, r.cost, out))
+    s.add("authors_solution", *authors);
+  if (starts) s.add("starts", *starts);
+  s.add("values_at", "trajectory.csv samples (" + std::to_string(kSamples) + " per interval)");
+  writeTextFile(out.file("summary.json"), s.str() + "\n");
+  writeRecordedLift(o.data_dir, out.file("recorded.csv"));
+  if (validity.valid()) {
+    std::cout << "Validity: all checks pass (floor, joint ranges, passive share, bounds)\n";
+  } else {
+    std::cout << "Validity: this solution FAILS " << validity.failures.size()
+              << " physical-validity check(s); do not use it as a prediction:\n";
+    for (const std::string& why : validity.failures)
+      std::cout << "  - " << why << "\n";
+  }
+  return validity;
+}
+
+/// The folder of the other case's results next to `out_dir`, if a previous run left them.
+std::string siblingResults(const std::string& out_dir, Case which) {
+  const std::filesystem::path sibling =
+      std::filesystem::path(out_dir).parent_path() /
+      (std::string("lift-study-") +
+       caseName(which == Case::HumanOnly ? Case::WithExo : Case::HumanOnly));
+  return std::filesystem::exists(sibling / "summary.json") ? sibling.string() : "";
+}
+
+void plotAndCommit(const StudyOptions& o, Case which, StagedFolder& out) {
+  const std::string compare_with =
+      !o.compare_with.empty() ? o.compare_with : siblingResults(out.folder(), which);
+  if (!o.no_plots)
+    runPlotScript(
+        "study", out.file(""),
+        compare_with.empty() ? std::vector<std::string>{} : std::vector<std::string>{compare_with});
+  out.commit();
+  std::cout << "Wrote " << out.folder()
+            << "/summary.json, trajectory.csv, nodes.csv, forces.csv, durations.csv"
+            << (o.no_plots ? "" : ", *.png") << "\n";
+}
+
+/// Exit status: 0 converged and valid, 3 not converged, 4 converged but invalid.
+int exitStatus(bool converged, bool valid) {
+  return !converged ? 3 : valid ? 0 : 4;
+}
+
+int runOneStart(const StudyOptions& o, const std::string& start) {
+  Study study = setUp(o);
+  const ocp::ShootingTrajectory guess = startGuess(study, start, o);
+  StagedFolder out(o.out_dir);
+  ocp::ShootingTrajectory t;
+  const SolveOutcome r = solve(study, guess, start, t);
+  const ValidityReport v = writeResults(study, t, r, start, o, out);
+  plotAndCommit(o, study.settings.which, out);
+  return exitStatus(r.converged, v.valid());
+}
+
+/// The command line of a start's child process: ours without the options the
+/// parent decides (--out, --starts, --start, --threads, --no-plots).
+std::vector<std::string> childArguments(int argc, char** argv, const std::string& start,
+                                        const std::string& out, int threads) {
+  const std::vector<std::string> decided = {"--out", "--starts", "--start", "--threads"};
+  std::vector<std::string> args = {argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const std::string name = a.substr(0, a.find('='));
+    if (std::find(decided.begin(), decided.end(), name) != decided.end()) {
+      if (a.find('=') == std::string::npos) ++i;  // its value follows
+      continue;
+    }
+    if (a == "--no-plots") continue;
+    args.push_back(a);
+  }
+  args.insert(args.end(),
+              {"--start", start, "--out", out, "--threads", std::to_string(threads), "--no-plots"});
+  return args;
+}
+
+/// The last non-empty line of a log file.
+std::string lastLine(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+int runStarts(const StudyOptions& o, const std::vector<std::string>& starts, int argc,
+              char** argv) {
+  Study study = setUp(o);  // checks the options before any child starts
+  StagedFolder out(o.out_dir);
+  std::filesystem::create_directories(out.file("starts"));
+  const std::string self = "/proc/self/exe";
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int concurrent = std::min<int>(cores, static_cast<int>(starts.size()));
+  const int threads = o.threads > 0 ? o.threads : std::max(1, cores / concurrent);
+  std::cout << "Multi-start: " << starts.size() << " starts (";
+  for (size_t k = 0; k < starts.size(); ++k)
+    std::cout << (k ? ", " : "") << starts[k];
+  std::cout << "), " << concurrent << " at a time with " << threads << " thread(s) each; logs in "
+            << o.out_dir << "/starts/\n";
+  struct Child {
+    std::string start;
+    pid_t pid = -1;
+    int status = -1;
+  };
+  std::vector<Child> children;
+  for (const std::string& s : starts)
+    children.push_back({s});
+  size_t next = 0;
+  int running = 0;
+  const auto begin = std::chrono::steady_clock::now();
+  auto last_report = begin;
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  };
+  while (next < children.size() || running > 0) {
+    while (running < concurrent && next < children.size()) {
+      Child& c = children[next++];
+      const std::vector<std::string> args =
+          childArguments(argc, argv, c.start, out.file("starts/" + c.start), threads);
+      std::vector<char*> cargs;
+      for (const std::string& a : args)
+        cargs.push_back(const_cast<char*>(a.c_str()));
+      cargs.push_back(nullptr);
+      posix_spawn_file_actions_t actions;
+      posix_spawn_file_actions_init(&actions);
+      const std::string log = out.file("starts/" + c.start + ".log");
+      posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                       0644);
+      posix_spawn_file_actions_adddup2(&actions, 1, 2);
+      const int error = posix_spawn(&c.pid, self.c_str(), &actions, nullptr, cargs.data(), environ);
+      posix_spawn_file_actions_destroy(&actions);
+      if (error != 0)
+        throw RigidBodyDynamics::Errors::RBDLError("cannot start '" + self + "' for start " +
+                                                   c.start);
+      ++running;
+      std::cout << std::fixed << std::setprecision(0) << "[" << elapsed() << " s] start " << c.start
+                << ": running" << std::endl;
+    }
+    int status = 0;
+    const pid_t done = waitpid(-1, &status, WNOHANG);
+    if (done > 0) {
+      for (Child& c : children)
+        if (c.pid == done) {
+          c.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+          --running;
+          std::cout << std::fixed << std::setprecision(0) << "[" << elapsed() << " s] start "
+                    << c.start << ": "
+                    << (c.status == 0   ? "converged, valid"
+                        : c.status == 4 ? "converged, INVALID"
+                        : c.status == 3 ? "not converged"
+                                        : "failed (exit " + std::to_string(c.status) + ")")
+                    << "; " << lastLine(out.file("starts/" + c.start + ".log")) << std::endl;
+        }
+      continue;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    if (std::chrono::steady_clock::now() - last_report > std::chrono::seconds(30)) {
+      last_report = std::chrono::steady_clock::now();
+      for (const Child& c : children)
+        if (c.pid > 0 && c.status < 0)
+          std::cout << std::fixed << std::setprecision(0) << "[" << elapsed() << " s]   " << c.start
+                    << ": " << lastLine(out.file("starts/" + c.start + ".log")) << std::endl;
+    }
+  }
+
+  // Every start's outcome; the best converged, valid one is the result.
+  JsonObject outcomes;
+  std::string best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  int best_rank = 3;  // 0 valid, 1 converged but invalid, 2 not converged
+  for (const Child& c : children) {
+    const std::string summary = out.file("starts/" + c.start + "/summary.json");
+    JsonObject o1;
+    o1.add("exit_status", static_cast<double>(c.status));
+    if (!std::filesystem::exists(summary)) {
+      o1.add("error", lastLine(out.file("starts/" + c.start + ".log")));
+      outcomes.add(c.start, o1);
+      continue;
+    }
+    std::ifstream in(summary);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const bool converged = j.at("converged").get<bool>();
+    const bool valid = j.at("validity").at("valid").get<bool>();
+    const double cost = j.at("cost").get<double>();
+    o1.add("converged", converged)
+        .add("valid", valid)
+        .add("cost", cost)
+        .add("iterations", j.at("iterations").get<double>())
+        .add("solve_seconds", j.at("solve_seconds").get<double>())
+        .add("max_constraint_violation", j.at("max_constraint_violation").get<double>());
+    JsonObject why;
+    int k = 0;
+    for (const auto& item : j.at("validity").at("failures").items())
+      why.add(std::to_string(++k), item.value().get<std::string>());
+    o1.add("validity_failures", why);
+    outcomes.add(c.start, o1);
+    const int rank = !converged ? 2 : valid ? 0 : 1;
+    if (rank < best_rank || (rank == best_rank && cost < best_cost))
+      best = c.start, best_rank = rank, best_cost = cost;
+  }
+  if (best.empty()) {
+    std::cerr << "lift-study: error: no start produced a solution; see " << o.out_dir
+              << "/starts/*.log\n";
+    out.commit();
+    return 1;
+  }
+  std::cout << "Best start: " << best << " (cost " << best_cost << ", "
+            << (best_rank == 0   ? "converged and physically valid"
+                : best_rank == 1 ? "converged but physically INVALID"
+                                 : "NOT converged")
+            << ")\n";
+  outcomes.add("best", best);
+  StudyOptions warm = o;
+  warm.warm_start = out.file("starts/" + best);
+  const ocp::ShootingTrajectory t = startGuess(study, "warm", warm);
+  std::ifstream in(out.file("starts/" + best + "/summary.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const SolveOutcome r{
+      j.at("converged").get<bool>(),     j.at("solver_message").get<std::string>(),
+      j.at("iterations").get<double>(),  j.at("solve_seconds").get<double>(),
+      j.at("cost").get<double>(),        j.at("max_constraint_violation").get<double>(),
+      j.at("kkt_residual").get<double>()};
+  const ValidityReport v = writeResults(study, t, r, best, o, out, &outcomes);
+  plotAndCommit(o, study.settings.which, out);
+  return exitStatus(r.converged, v.valid());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -200,304 +920,24 @@ int main(int argc, char** argv) {
   sinew::cli::addCommonOptions(app);
   addOptions(app, o);
   if (const int status = sinew::cli::parse(app, argc, argv); status >= 0) return status;
-  std::string case_name = o.case_name, solver = o.solver, out_dir = o.out_dir,
-              warm_start = o.warm_start, compare_with = o.compare_with, formulation = o.formulation,
-              data_dir = o.data_dir;
-  LiftOcpSettings settings;
-  ocp::SolverOptions solver_options;
-  double cost_scale = o.cost_scale;  // 0: the solver's default
-  const bool plots = !o.no_plots, quick = o.quick, static_guess = o.guess == "static",
-             tolerance_given = o.tolerance > 0., intervals_given = !o.intervals.empty(),
-             max_iterations_given = o.max_iterations > 0;
-  if (intervals_given)
-    for (size_t p = 0; p < 3; ++p)
-      settings.intervals[p] = o.intervals[p];
-  if (tolerance_given) settings.tolerance = o.tolerance;
-  if (max_iterations_given) solver_options.max_iterations = o.max_iterations;
-  if (o.time_limit > 0.) solver_options.max_seconds = o.time_limit;
-  if (o.ipopt_print_level >= 0) solver_options.ipopt_print_level = o.ipopt_print_level;
-  settings.formulation.lumbar_coupling_in_dynamics = o.lumbar_coupling == "dynamics";
-  if (o.authors_boundary_conditions) settings.formulation.authors_boundary_conditions = true;
   try {
-    settings.which = parseCase(case_name);
-    // --quick: RKF45 1e-6 instead of the paper's 1e-8 (unless --tolerance is
-    // given), on the paper's grid. Coarser grids (3/3/3, 5/4/5, 8/6/8) stalled at
-    // infeasible points from the naive guess; tolerances above 1e-6 make the NLP
-    // functions noisy through the adaptive step sequence and Ipopt stalls.
-    if (quick && !tolerance_given) settings.tolerance = 1e-6;
-    if (out_dir.empty()) out_dir = std::string("lift-study-") + caseName(settings.which);
-    if (compare_with.empty()) {
-      // The other case's results next to ours, if a previous run left them.
-      const std::filesystem::path sibling =
-          std::filesystem::path(out_dir).parent_path() /
-          (std::string("lift-study-") +
-           caseName(settings.which == Case::HumanOnly ? Case::WithExo : Case::HumanOnly));
-      if (std::filesystem::exists(sibling / "summary.json")) compare_with = sibling.string();
+    const Case which = parseCase(o.case_name);
+    if (o.out_dir.empty()) o.out_dir = std::string("lift-study-") + caseName(which);
+    if (!o.start.empty()) return runOneStart(o, o.start);
+    std::vector<std::string> starts = o.starts;
+    if (starts.empty()) {
+      if (!o.warm_start.empty())
+        starts = {"warm"};
+      else if (o.quick)
+        starts = {"naive"};
+      else
+        starts = kDefaultStarts;
+    } else if (!o.warm_start.empty()) {
+      throw RigidBodyDynamics::Errors::RBDLInvalidParameterError(
+          "--warm-start and --starts exclude each other (a warm start is one start)");
     }
-
-    // SLSQP is dense: it solves the compact formulation unless told otherwise.
-    if (formulation.empty()) formulation = solver == "slsqp" ? "compact" : "full";
-    const bool compact = formulation == "compact";
-    if (compact && !intervals_given) settings.intervals = kCompactIntervals;
-    // SLSQP's iterations are NLopt's function evaluations (line-search trials included).
-    if (solver == "slsqp" && !max_iterations_given) solver_options.max_iterations = 20000;
-    std::unique_ptr<CompactLiftSystem> compact_system;
-    std::unique_ptr<LiftShootingSystem> full_system;
-    if (compact)
-      compact_system = std::make_unique<CompactLiftSystem>(settings.which, settings.intervals,
-                                                           settings.formulation);
-    else
-      full_system = std::make_unique<LiftShootingSystem>(settings.which, settings.intervals,
-                                                         settings.formulation);
-    const ocp::ShootingSystem& system =
-        compact ? static_cast<const ocp::ShootingSystem&>(*compact_system) : *full_system;
-    const LiftShootingSystem& spec_system = compact ? compact_system->fullSystem() : *full_system;
-    ocp::ShootingOptions shooting;
-    shooting.integrator.absolute_tolerance = shooting.integrator.relative_tolerance =
-        settings.tolerance;
-    shooting.threads = settings.threads;
-    const std::vector<ocp::PhaseSpec> phases = liftPhases(settings);
-    // SLSQP's quasi-Newton matrix starts as the identity; unscaled, the cost's
-    // curvature in the activations is 0.07 of it, and SLSQP had not converged
-    // from the naive guess in 60 min. Divided by half that curvature (at the
-    // guessed durations), the activations' block starts at twice the identity.
-    // In 30-minute trials the full curvature stalled at a worse point (cost
-    // 0.23596) and 0.43 of it reached the optimum (README). Ipopt: unscaled.
-    if (cost_scale == 0. && solver == "slsqp") {
-      std::vector<double> durations;
-      std::vector<int> intervals;
-      for (const ocp::PhaseSpec& p : phases)
-        durations.push_back(p.duration_guess), intervals.push_back(p.intervals);
-      cost_scale = 0.5 * meanActivationCurvature(durations, intervals);
-    }
-    if (cost_scale > 0.) shooting.cost_scale = cost_scale;
-    ocp::MultipleShootingProblem problem(system, phases, shooting);
-    // Guesses and warm starts are full states (nodes.csv is always written in
-    // the spec model's coordinates); the compact formulation keeps its part.
-    const int nx = 2 * static_cast<int>(spec_system.model().dofCount()), nu = system.controlSize();
-    ocp::ShootingTrajectory guess =
-        warm_start.empty() ? liftInitialGuess(problem, spec_system.model(), static_guess)
-                           : readWarmStart(warm_start, problem, spec_system.model(), nx, nu);
-    if (compact)
-      for (VectorNd& x : guess.states)
-        x = compact_system->reducedState(x);
-    problem.setInitialGuess(guess);
-    StagedFolder out(out_dir);
-    std::cout << "Lift study, case " << caseName(settings.which) << ", solver " << solver << ", "
-              << formulation << " formulation: " << settings.intervals[0] << "/"
-              << settings.intervals[1] << "/" << settings.intervals[2] << " intervals, "
-              << problem.variableCount() << " variables, " << problem.constraintCount()
-              << " constraints, RKF45 tolerance " << settings.tolerance
-              << (warm_start.empty() ? ", naive guess (§7.7)" : ", warm start from " + warm_start)
-              << ", cost divided by " << shooting.cost_scale << "\n";
-    std::cout << " iter        cost    violation       step   time [s]" << std::endl;
-    // The solvers see the cost divided by cost_scale; we print and save the cost.
-    const double cost_unit = shooting.cost_scale;
-    solver_options.progress = [cost_unit](const ocp::IterationInfo& it) {
-      std::cout << std::setw(5) << it.iteration << std::scientific << std::setprecision(4)
-                << std::setw(12) << it.objective * cost_unit << std::setw(13)
-                << it.constraint_violation << std::setw(11) << it.step << std::fixed
-                << std::setprecision(1) << std::setw(10) << it.seconds << std::endl;
-    };
-    const ocp::SolverResult r = ocp::solve(solver, problem, solver_options);
-    const ocp::ShootingTrajectory t = problem.decode(r.x);
-    std::cout << std::defaultfloat << std::setprecision(6) << "Solver: " << r.message << "; "
-              << r.iterations << " iterations, " << r.seconds << " s; cost "
-              << r.objective * cost_unit << ", max violation " << r.max_constraint_violation
-              << ", KKT residual " << r.kkt_residual
-              << (r.converged ? " (converged)" : " (NOT converged)") << "\n";
-
-    // Node quantities.
-    LiftShootingSystem evaluator(spec_system);
-    std::unique_ptr<CompactLiftSystem> reconstruction =
-        compact ? std::make_unique<CompactLiftSystem>(*compact_system) : nullptr;
-    // The spec model's state of a node or sample state of the solution.
-    const auto fullState = [&](int phase, const VectorNd& x) {
-      return compact ? reconstruction->fullState(phase, x) : x;
-    };
-    const LiftModel& lift = evaluator.model();
-    const Coordinates& c = lift.coordinates();
-    std::vector<std::string> header = {"phase", "node", "t"};
-    const std::vector<std::string> names = lift.coordinateNames();
-    for (const std::string& n : names)
-      header.push_back("q_" + n);
-    for (const std::string& n : names)
-      header.push_back("qdot_" + n);
-    for (const JointMtg& m : evaluator.muscles().mtgs()) {
-      std::string n = "a_" + m.name;
-      for (char& ch : n)
-        if (ch == ' ') ch = '_';
-      header.push_back(n);
-    }
-    if (lift.hasExo()) header.insert(header.end(), {"u_hip_motor", "u_lumbar_motor"});
-    std::vector<std::string> force_header = {"t"};
-    for (const std::string& n : names)
-      force_header.push_back("tau_" + n);
-    force_header.insert(
-        force_header.end(),
-        {"heel_x", "heel_z", "toe_z", "grip_x", "grip_z", "proximal_x", "weld_fx", "weld_fz",
-         "weld_my", "exo_pelvis_normal", "exo_pelvis_shear", "exo_pelvis_moment",
-         "exo_thigh_normal", "exo_thigh_shear", "exo_thigh_moment", "exo_trunk_normal",
-         "exo_trunk_shear", "exo_trunk_moment"});
-    std::vector<std::vector<double>> node_rows, force_rows;
-    double peak_lumbar = -1e9, peak_l5s1 = 0., peak_knee = -1e9, peak_hip = -1e9,
-           peak_knee_torque = 0., hip_motor_min = 1e9, hip_motor_max = -1e9, lumbar_motor_min = 1e9,
-           lumbar_motor_max = -1e9, hip_motor_speed = 0., hip_motor_torque = 0.,
-           lumbar_motor_torque = 0.;
-    std::array<PlanarWrench, 3> peak_interaction;
-    for (int k = 0; k < problem.nodeCount(); ++k) {
-      const ocp::NodeInfo info = problem.nodeInfo(k, t.durations);
-      const VectorNd x = fullState(info.phase, t.states[static_cast<size_t>(k)]);
-      const VectorNd& u = t.controls[static_cast<size_t>(k)];
-      const LiftNodeState s = evaluator.evaluateNode(info.phase, x, u);
-      std::vector<double> row = {static_cast<double>(info.phase + 1), static_cast<double>(k),
-                                 info.time};
-      row.insert(row.end(), x.data(), x.data() + nx);
-      row.insert(row.end(), u.data(), u.data() + nu);
-      node_rows.push_back(row);
-      std::vector<double> frow = {info.time};
-      appendTorquesAndForces(s, frow);
-      force_rows.push_back(frow);
-    }
-
-    // Dense samples: each interval integrated from its node, `kSamples` per interval.
-    constexpr int kSamples = 10;
-    LiftModel kinematics(settings.which);
-    Model& km = kinematics.mutableModel();
-    const std::vector<std::pair<std::string, std::pair<unsigned int, Vector3d>>> stick = {
-        {"toe", {lift.foot, points::toe}},
-        {"heel", {lift.foot, points::heel}},
-        {"ankle", {lift.foot, Vector3d::Zero()}},
-        {"knee", {lift.shank, Vector3d::Zero()}},
-        {"hip", {lift.thigh, Vector3d::Zero()}},
-        {"lumbar1", {lift.middle_trunk, Vector3d::Zero()}},
-        {"lumbar2", {lift.upper_trunk, Vector3d::Zero()}},
-        {"neck", {lift.head, Vector3d::Zero()}},
-        {"head", {lift.head, Vector3d(0., 0., 0.22)}},  // schematic head top
-        {"shoulder", {lift.upper_arm, Vector3d::Zero()}},
-        {"elbow", {lift.lower_arm, Vector3d::Zero()}},
-        {"wrist", {lift.hand, Vector3d::Zero()}},
-        {"grip", {lift.hand, points::grip}},
-        {"box1", {lift.box, Vector3d(-0.125, 0., -0.125)}},  // §3 sagittal outline
-        {"box2", {lift.box, Vector3d(0.125, 0., -0.125)}},
-        {"box3", {lift.box, Vector3d(0.125, 0., 0.225)}},
-        {"box4", {lift.box, Vector3d(-0.125, 0., 0.225)}},
-        {"exo_pelvis", {lift.exo_pelvis_module, Vector3d::Zero()}},
-        {"exo_thigh", {lift.exo_thigh_module, Vector3d::Zero()}},
-        {"exo_trunk", {lift.exo_torso_module, Vector3d::Zero()}}};
-    const size_t stick_points = lift.hasExo() ? stick.size() : stick.size() - 3;
-    std::vector<std::string> trajectory_header = {"t", "phase"};
-    trajectory_header.insert(trajectory_header.end(), header.begin() + 3, header.end());
-    trajectory_header.insert(trajectory_header.end(), force_header.begin() + 1, force_header.end());
-    for (size_t p = 0; p < stick_points; ++p)
-      trajectory_header.insert(trajectory_header.end(),
-                               {"px_" + stick[p].first, "pz_" + stick[p].first});
-    std::vector<std::vector<double>> trajectory_rows;
-    for (int k = 0; k < problem.intervalCount(); ++k) {
-      const ocp::NodeInfo info = problem.nodeInfo(k, t.durations);
-      const auto samples = problem.integrateInterval(t, k, kSamples);
-      const bool last_interval = k + 1 == problem.intervalCount();
-      for (int j = 0; j <= kSamples; ++j) {
-        if (j == kSamples && !last_interval) break;  // the next interval's first sample
-        const double w = static_cast<double>(j) / kSamples;
-        const VectorNd x = fullState(info.phase, samples[static_cast<size_t>(j)].second);
-        const VectorNd u = (1. - w) * t.controls[static_cast<size_t>(k)] +
-                           w * t.controls[static_cast<size_t>(k) + 1];
-        const LiftNodeState s = evaluator.evaluateNode(info.phase, x, u);
-        const PhaseForces& f = s.forces;
-        std::vector<double> row = {samples[static_cast<size_t>(j)].first,
-                                   static_cast<double>(info.phase + 1)};
-        row.insert(row.end(), x.data(), x.data() + nx);
-        row.insert(row.end(), u.data(), u.data() + nu);
-        appendTorquesAndForces(s, row);
-        for (size_t p = 0; p < stick_points; ++p) {
-          const Vector3d r = CalcBodyToBaseCoordinates(km, s.q, stick[p].second.first,
-                                                       stick[p].second.second, p == 0);
-          row.insert(row.end(), {r.x(), r.z()});
-        }
-        trajectory_rows.push_back(row);
-        peak_lumbar = std::max(peak_lumbar, (s.q[c.lumbar1] + s.q[c.lumbar2]) * kDeg);
-        peak_l5s1 = std::min(peak_l5s1, l5s1Moment(evaluator, info.phase, s));
-        peak_knee = std::max(peak_knee, s.q[c.knee] * kDeg);
-        peak_hip = std::max(peak_hip, -s.q[c.hip] * kDeg);
-        if (std::fabs(s.tau[c.knee]) > std::fabs(peak_knee_torque))
-          peak_knee_torque = s.tau[c.knee];
-        if (lift.hasExo()) {
-          hip_motor_min = std::min(hip_motor_min, s.q[c.exo_hip_motor]);
-          hip_motor_max = std::max(hip_motor_max, s.q[c.exo_hip_motor]);
-          lumbar_motor_min = std::min(lumbar_motor_min, s.q[c.exo_lumbar_motor]);
-          lumbar_motor_max = std::max(lumbar_motor_max, s.q[c.exo_lumbar_motor]);
-          hip_motor_speed = std::max(hip_motor_speed, std::fabs(s.qdot[c.exo_hip_motor]) * kDeg);
-          const double th = kExoMotorPeakTorque * u[LiftMuscles::kMtgCount];
-          const double tl = kExoMotorPeakTorque * u[LiftMuscles::kMtgCount + 1];
-          if (std::fabs(th) > std::fabs(hip_motor_torque)) hip_motor_torque = th;
-          if (std::fabs(tl) > std::fabs(lumbar_motor_torque)) lumbar_motor_torque = tl;
-          for (int w = 0; w < 3; ++w) {
-            PlanarWrench& p = peak_interaction[static_cast<size_t>(w)];
-            const PlanarWrench& v = f.exo_interaction[static_cast<size_t>(w)];
-            if (std::fabs(v.fx) > std::fabs(p.fx)) p.fx = v.fx;
-            if (std::fabs(v.fz) > std::fabs(p.fz)) p.fz = v.fz;
-            if (std::fabs(v.my) > std::fabs(p.my)) p.my = v.my;
-          }
-        }
-      }
-    }
-    writeCsv(out.file("nodes.csv"), header, node_rows);
-    writeCsv(out.file("trajectory.csv"), trajectory_header, trajectory_rows);
-    writeCsv(out.file("forces.csv"), force_header, force_rows);
-    writeCsv(out.file("durations.csv"), {"h1", "h2", "h3"}, {t.durations});
-
-    JsonObject s;
-    s.add("case", std::string(caseName(settings.which)))
-        .add("solver", solver)
-        .add("formulation", formulation)
-        .add("intervals", std::vector<double>{static_cast<double>(settings.intervals[0]),
-                                              static_cast<double>(settings.intervals[1]),
-                                              static_cast<double>(settings.intervals[2])})
-        .add("variables", static_cast<double>(problem.variableCount()))
-        .add("constraints", static_cast<double>(problem.constraintCount()))
-        .add("converged", r.converged)
-        .add("solver_message", r.message)
-        .add("iterations", static_cast<double>(r.iterations))
-        .add("solve_seconds", r.seconds)
-        .add("cost", r.objective * cost_unit)
-        .add("cost_scale", cost_unit)
-        .add("max_constraint_violation", r.max_constraint_violation)
-        .add("kkt_residual", r.kkt_residual)
-        .add("phase_durations_s", t.durations)
-        .add("peak_lumbar_flexion_deg", peak_lumbar)
-        .add("peak_l5s1_extension_moment_Nm", peak_l5s1)
-        .add("peak_knee_flexion_deg", peak_knee)
-        .add("peak_hip_flexion_deg", peak_hip)
-        .add("peak_knee_torque_Nm", peak_knee_torque);
-    if (lift.hasExo()) {
-      JsonObject motor, interaction;
-      motor.add("hip", hip_motor_torque).add("lumbar", lumbar_motor_torque);
-      const char* segment[3] = {"pelvis", "thigh", "trunk"};
-      for (int w = 0; w < 3; ++w) {
-        JsonObject o;
-        const PlanarWrench& p = peak_interaction[static_cast<size_t>(w)];
-        o.add("normal_N", p.fx).add("shear_N", p.fz).add("moment_Nm", p.my);
-        interaction.add(segment[w], o);
-      }
-      s.add("hip_motor_rotation_range_deg", (hip_motor_max - hip_motor_min) * kDeg)
-          .add("lumbar_motor_rotation_range_deg", (lumbar_motor_max - lumbar_motor_min) * kDeg)
-          .add("hip_motor_peak_speed_deg_s", hip_motor_speed)
-          .add("motor_peak_torque_Nm", motor)
-          .add("interaction", interaction);
-    }
-    s.add("values_at", "trajectory.csv samples (" + std::to_string(kSamples) + " per interval)");
-    writeTextFile(out.file("summary.json"), s.str() + "\n");
-    writeRecordedLift(data_dir, out.file("recorded.csv"));
-    if (plots)
-      runPlotScript("study", out.file(""),
-                    compare_with.empty() ? std::vector<std::string>{}
-                                         : std::vector<std::string>{compare_with});
-    out.commit();
-    std::cout << "Wrote " << out_dir
-              << "/summary.json, trajectory.csv, nodes.csv, forces.csv, durations.csv"
-              << (plots ? ", *.png" : "") << "\n";
-    return r.converged ? 0 : 3;
+    if (starts.size() == 1) return runOneStart(o, starts[0]);
+    return runStarts(o, starts, argc, argv);
   } catch (const std::exception& e) {
     std::cerr << "lift-study: error: " << e.what() << "\n";
     return 1;

@@ -8,7 +8,11 @@
         # fig4_lumbar.png, fig5_legs.png, activations.png, contact_forces.png, filmstrip.png,
         # and for the exo case fig7_motors.png, fig8_interaction.png (figures of Millard et al.
         # 2017). OTHER_FOLDER (the other case's results) and recorded.csv (the recorded subject)
-        # are drawn as overlays in figs. 4 and 5 when they can be read; otherwise left out.
+        # are drawn as overlays in figs. 4 and 5 when they can be read; otherwise left out,
+        # and so is FOLDER/authors.csv (the authors' converged solution of the same case).
+        # Figs. 4 and 5 are drawn over phase-normalised time (each phase from its start to
+        # its end maps onto one unit: bend 0-1, load 1-2, lift 2-3), since the runs, the
+        # authors' solution and the recorded subject have phases of different durations.
 
 Bad input (missing file or column, a field that is not a number) is reported on stderr naming the
 file and column, with exit code 2. A problem in OTHER_FOLDER only gives a warning.
@@ -147,6 +151,8 @@ PHASE_COLORS = {1: "tab:blue", 2: "tab:orange", 3: "tab:green"}
 CASE_LABELS = {"human": "human-only OCP", "exo": "with-exoskeleton OCP"}
 CASE_COLORS = {"human": "tab:blue", "exo": "tab:red"}
 RECORDED_STYLE = dict(color="0.2", ls=":", lw=1.7, label="recorded subject")
+AUTHORS_STYLE = dict(color="tab:purple", ls="-.", lw=1.5, label="authors' solution")
+RECORDED_EVENTS = (0.0, 1.50, 2.22, 3.90)  # s: start, touch, box off the ground, end
 MOTOR_PEAK_TORQUE = 200.0 / 3.0  # N m at |u| = 1
 SEGMENTS = ("pelvis", "thigh", "trunk")  # exoskeleton interaction ports
 BODY_CHAIN = ("toe", "heel", "ankle", "knee", "hip", "lumbar1", "lumbar2", "neck", "head")
@@ -241,11 +247,24 @@ def read_summary(path):
     return summary
 
 
-class Overlay:
-    """A curve source for figs. 4 and 5: columns, time and line style."""
+def phase_edges(c):
+    """Start, phase changes and end of a table with columns t and phase."""
+    t, phase = c["t"], c["phase"]
+    changes = np.flatnonzero(phase[1:] != phase[:-1]) + 1
+    return [t[0]] + [t[i] for i in changes] + [t[-1]]
 
-    def __init__(self, c, style):
-        self.c, self.t, self.style = c, c["t"], style
+
+def normalised_time(t, edges):
+    """Each phase [edges[p], edges[p + 1]] onto [p, p + 1]."""
+    return np.interp(t, edges, np.arange(len(edges), dtype=float))
+
+
+class Overlay:
+    """A curve source for figs. 4 and 5: columns, phase-normalised time and line style."""
+
+    def __init__(self, c, style, edges):
+        self.c, self.style = c, style
+        self.t = normalised_time(c["t"], edges)
 
 
 def mark_phases(axes, run, other=None, label_axis=None, color="0.35"):
@@ -271,36 +290,55 @@ def finish_axes(axes, xlabel_axes):
         ax.set_xlabel("time [s]")
 
 
-def overlays(run, other, recorded):
-    out = [Overlay(run.c, run.style)]
+def overlays(run, other, recorded, authors):
+    out = [Overlay(run.c, run.style, phase_edges(run.c))]
     if other is not None:
-        out.append(Overlay(other.c, dict(other.style, ls="--", lw=1.5)))
+        out.append(Overlay(other.c, dict(other.style, ls="--", lw=1.5), phase_edges(other.c)))
+    if authors is not None:
+        out.append(Overlay(authors, AUTHORS_STYLE, phase_edges(authors)))
     if recorded is not None:
-        out.append(Overlay(recorded, RECORDED_STYLE))
+        out.append(Overlay(recorded, RECORDED_STYLE, RECORDED_EVENTS))
     return out
 
 
-def fig4_lumbar(run, other, recorded):
+def mark_normalised_phases(axes, label_axis=None):
+    """Phase changes at 1 and 2 of the phase-normalised time, phase names above."""
+    for ax in axes:
+        for b in (1.0, 2.0):
+            ax.axvline(b, color="0.35", ls="--", lw=0.9, zorder=1)
+        ax.set_xlim(0.0, 3.0)
+    if label_axis is not None:
+        for p in (1, 2, 3):
+            label_axis.text(p - 0.5, 1.01, PHASE_NAMES[p],
+                            transform=label_axis.get_xaxis_transform(), ha="center",
+                            va="bottom", fontsize=8, color="0.3")
+
+
+NORMALISED_LABEL = "phase-normalised time (bend 0-1, load 1-2, lift 2-3)"
+
+
+def fig4_lumbar(run, other, recorded, authors):
     fig, axes = plt.subplots(2, 1, figsize=(7.5, 6.2), sharex=True)
-    for src in overlays(run, other, recorded):
+    for src in overlays(run, other, recorded, authors):
         axes[0].plot(src.t, (src.c["q_lumbar1"] + src.c["q_lumbar2"]) * DEG, **src.style)
         axes[1].plot(src.t, src.c["tau_lumbar1"], **src.style)
-    mark_phases(axes, run, other, label_axis=axes[0])
+    mark_normalised_phases(axes, label_axis=axes[0])
     axes[0].set_ylabel("lumbar flexion [deg]\n(q_lumbar1 + q_lumbar2)")
     axes[1].set_ylabel("L5/S1 moment [N m]\n(< 0: extension)")
     axes[0].legend(fontsize=8, loc="best")
-    finish_axes(axes, axes[-1:])
+    finish_axes(axes, [])
+    axes[-1].set_xlabel(NORMALISED_LABEL)
     fig.suptitle("Lumbar flexion and L5/S1 moment (cf. paper Fig. 4)\n" + run.title(),
                  fontsize=11)
     fig.tight_layout()
     save(fig, os.path.join(run.folder, "fig4_lumbar.png"))
 
 
-def fig5_legs(run, other, recorded):
+def fig5_legs(run, other, recorded, authors):
     fig, axes = plt.subplots(3, 2, figsize=(11, 7.8), sharex=True)
     angle = {"hip": ("hip flexion [deg]\n(-q_hip)", -DEG), "knee": ("knee flexion [deg]", DEG),
              "ankle": ("ankle angle [deg]\n(plantarflexion > 0)", DEG)}
-    for src in overlays(run, other, recorded):
+    for src in overlays(run, other, recorded, authors):
         for row, j in enumerate(LEG_JOINTS):
             axes[row, 0].plot(src.t, src.c["q_" + j] * angle[j][1], **src.style)
             axes[row, 1].plot(src.t, src.c["tau_" + j], **src.style)
@@ -309,11 +347,13 @@ def fig5_legs(run, other, recorded):
         axes[row, 1].set_ylabel("%s torque [N m]\n(model sign)" % j)
     axes[0, 0].set_title("joint angles", fontsize=10, pad=14)
     axes[0, 1].set_title("joint torques", fontsize=10, pad=14)
-    mark_phases(axes.flat, run, other)
+    mark_normalised_phases(axes.flat)
     for ax in axes[0]:
-        mark_phases([], run, label_axis=ax)
+        mark_normalised_phases([], label_axis=ax)
     axes[0, 0].legend(fontsize=8, loc="best")
-    finish_axes(axes.flat, axes[-1])
+    finish_axes(axes.flat, [])
+    for ax in axes[-1]:
+        ax.set_xlabel(NORMALISED_LABEL)
     fig.suptitle("Hip, knee and ankle (cf. paper Fig. 5): " + run.title(), fontsize=11)
     fig.tight_layout()
     save(fig, os.path.join(run.folder, "fig5_legs.png"))
@@ -523,8 +563,14 @@ def study(folder, other_folder=None):
         raw = read_columns(path)
         recorded = Columns(path, {k: np.asarray(v) for k, v in raw.items()})
         recorded.require(RECORDED_COLUMNS)
-    fig4_lumbar(run, other, recorded)
-    fig5_legs(run, other, recorded)
+    authors = None
+    path = os.path.join(folder, "authors.csv")
+    if os.path.isfile(path):
+        raw = read_columns(path)
+        authors = Columns(path, {k: np.asarray(v) for k, v in raw.items()})
+        authors.require(["phase"] + RECORDED_COLUMNS)
+    fig4_lumbar(run, other, recorded, authors)
+    fig5_legs(run, other, recorded, authors)
     if run.exo:
         fig7_motors(run, other)
         fig8_interaction(run, other)

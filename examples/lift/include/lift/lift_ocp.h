@@ -51,6 +51,11 @@ struct LiftFormulation {
   /// these rows; from the naive guess a gradient solver then lowers the box
   /// through the floor in phase 3. false: the authors' rows only.
   bool floor_rows = true;
+  /// The joint-angle bounds narrowed to the physiological ranges of
+  /// validity.h (physiologicalRanges) where the authors' bounds (§7.6) are
+  /// wider: hip flexion 130 deg, neck 55 deg, wrist ulnar deviation 40 deg, ...
+  /// false: the authors' bounds.
+  bool physiological_ranges = true;
   /// s_P of the two wrist MTGs (LiftMuscles). 0, the default, for both cases:
   /// the authors' human-only solution has no passive wrist torque, their exo
   /// solution was computed with s_P = 1.
@@ -173,6 +178,29 @@ class LiftShootingSystem : public ocp::ShootingSystem {
 /// [0, 1]), so that the guess holds its poses rather than collapsing.
 ocp::ShootingTrajectory liftInitialGuess(const ocp::MultipleShootingProblem& problem,
                                          const LiftModel& lift, bool static_activations = false);
+
+/// One initial guess of a multi-start.
+struct LiftGuess {
+  enum class Kind {
+    Naive,    ///< the §7.7 poses, velocities 0, activations 0.1
+    Static,   ///< the §7.7 poses with their static-equilibrium activations
+    Recorded  ///< the recorded motion and its velocities, activations 0.1
+  } kind = Kind::Naive;
+  /// Phase durations (s) the node times are laid out with (and the guess of
+  /// the free durations); empty: the phases' duration guesses.
+  std::vector<double> durations;
+  /// The recorded trial, for Kind::Recorded.
+  const Stoop2Trial* trial = nullptr;
+};
+
+/// The guess of `guess.kind` on the problem's nodes. For Kind::Recorded each
+/// phase's nodes sample the recorded phase (events at 0, 1.50, 2.22 and 3.90 s)
+/// uniformly, and the recorded velocities are scaled by the ratio of the
+/// recorded to the guessed phase duration. Throws RBDLInvalidParameterError
+/// for a Recorded guess without a trial or durations that are not one positive
+/// value per phase.
+ocp::ShootingTrajectory liftInitialGuess(const ocp::MultipleShootingProblem& problem,
+                                         const LiftModel& lift, const LiftGuess& guess);
 
 /// The phases of §7.2 with the settings' interval counts.
 std::vector<ocp::PhaseSpec> liftPhases(const LiftOcpSettings& settings);
