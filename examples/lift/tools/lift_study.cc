@@ -729,6 +729,7 @@ int exitStatus(bool converged, bool valid) {
 int runOneStart(const StudyOptions& o, const std::string& start) {
   Study study = setUp(o);
   const ocp::ShootingTrajectory guess = startGuess(study, start, o);
+  study.solver_options.warm_start = start == "warm" || start == "authors";
   StagedFolder out(o.out_dir);
   ocp::ShootingTrajectory t;
   const SolveOutcome r = solve(study, guess, start, t);
@@ -928,6 +929,8 @@ int main(int argc, char** argv) {
     if (starts.empty()) {
       if (!o.warm_start.empty())
         starts = {"warm"};
+      else if (o.guess == "static")
+        starts = {"static"};
       else if (o.quick)
         starts = {"naive"};
       else

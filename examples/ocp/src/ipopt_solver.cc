@@ -216,6 +216,11 @@ SolverResult solveWithIpopt(NlpProblem& problem, const SolverOptions& options) {
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
   app->Options()->SetNumericValue("max_cpu_time", options.max_seconds);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
+  if (options.warm_start) {
+    app->Options()->SetNumericValue("bound_push", 1e-9);
+    app->Options()->SetNumericValue("bound_frac", 1e-9);
+    app->Options()->SetNumericValue("mu_init", 1e-6);
+  }
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     result.message = "Ipopt failed to initialise";
     result.x = problem.initialPoint();

@@ -56,6 +56,10 @@ struct SolverOptions {
   /// Called after every iteration; null prints nothing.
   std::function<void(const IterationInfo&)> progress;
   int ipopt_print_level = 0;  ///< Ipopt's own output (0 = silent; our progress line instead)
+  /// The initial point is (near) a solution: Ipopt keeps it instead of pushing
+  /// it 1 % into its bounds, and starts with a small barrier parameter
+  /// (bound_push and bound_frac 1e-9, mu_init 1e-6).
+  bool warm_start = false;
 };
 
 struct SolverResult {
