@@ -29,19 +29,6 @@ std::string folder(Case which) {
   return kSolutions + (which == Case::HumanOnly ? "/human" : "/exo");
 }
 
-/// The authors' formulation of a case: the lumbar coupling as a node row
-/// only, their boundary rows, no floor rows; their exo solution has the
-/// passive wrist torque, their human-only one not.
-LiftFormulation authorsFormulation(Case which) {
-  LiftFormulation f;
-  f.lumbar_coupling_in_dynamics = false;
-  f.authors_boundary_conditions = true;
-  f.floor_rows = false;
-  f.physiological_ranges = false;
-  f.wrist_passive_scale = which == Case::WithExo ? 1. : 0.;
-  return f;
-}
-
 std::string writeTemporary(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/" + name;
   std::ofstream(path) << text;

@@ -69,6 +69,16 @@ const double kExoBounds[9][3] = {{-1.0, 1.0, 2.5},
 
 }  // namespace
 
+LiftFormulation authorsFormulation(Case which) {
+  LiftFormulation f;
+  f.lumbar_coupling_in_dynamics = false;
+  f.authors_boundary_conditions = true;
+  f.floor_rows = false;
+  f.physiological_ranges = false;
+  f.wrist_passive_scale = which == Case::WithExo ? 1. : 0.;
+  return f;
+}
+
 std::vector<int> compactIndependentCoordinates(const Coordinates& c) {
   return {c.hip, c.knee, c.ankle, c.lumbar1, c.neck, c.shoulder, c.elbow, c.wrist};
 }

@@ -265,14 +265,7 @@ struct Study {
 /// The formulation the options choose: the default (physically valid), or the
 /// authors' with --authors-formulation, then the single switches.
 LiftFormulation formulationOf(const StudyOptions& o, Case which) {
-  LiftFormulation f;
-  if (o.authors_formulation) {
-    f.authors_boundary_conditions = true;
-    f.lumbar_coupling_in_dynamics = false;
-    f.floor_rows = false;
-    f.physiological_ranges = false;
-    f.wrist_passive_scale = which == Case::WithExo ? 1. : 0.;
-  }
+  LiftFormulation f = o.authors_formulation ? authorsFormulation(which) : LiftFormulation();
   if (o.lumbar_coupling == "nodes") f.lumbar_coupling_in_dynamics = false;
   if (o.authors_boundary_conditions) f.authors_boundary_conditions = true;
   if (o.no_floor_rows) f.floor_rows = false;
@@ -335,6 +328,14 @@ Study setUp(const StudyOptions& o) {
   return s;
 }
 
+/// The folder of the authors' solution of a case in the data folder; throws
+/// RBDLInvalidFileError naming the places looked at when there is none.
+std::string authorsSolutionDirectory(Case which) {
+  const std::string folder =
+      which == Case::WithExo ? "authors-solutions/exo" : "authors-solutions/human";
+  return findDataDirectory(folder + "/wholebodylifter2d.txt") + "/" + folder;
+}
+
 /// The initial guess of a start, in the spec model's full states.
 ocp::ShootingTrajectory startGuess(const Study& s, const std::string& start,
                                    const StudyOptions& o) {
@@ -343,10 +344,8 @@ ocp::ShootingTrajectory startGuess(const Study& s, const std::string& start,
     return readWarmStart(o.warm_start, *s.problem, lift, s.fullStateSize(),
                          s.system().controlSize());
   if (start == "authors") {
-    const AuthorsSolution a = loadAuthorsSolution(
-        findDataDirectory("authors-solutions/human/wholebodylifter2d.txt") +
-            (lift.hasExo() ? "/authors-solutions/exo" : "/authors-solutions/human"),
-        lift.which());
+    const AuthorsSolution a =
+        loadAuthorsSolution(authorsSolutionDirectory(lift.which()), lift.which());
     if (s.problem->nodeCount() != static_cast<int>(a.trajectory.states.size()))
       throw RigidBodyDynamics::Errors::RBDLInvalidParameterError(
           "--starts authors: the authors' solution has 43 nodes (the 15/12/15 grid); this grid "
@@ -455,19 +454,12 @@ std::optional<JsonObject> authorsComparison(const Study& study, const ocp::Shoot
   if (study.settings.intervals != std::array<int, 3>{15, 12, 15}) return std::nullopt;
   std::string dir;
   try {
-    dir = findDataDirectory("authors-solutions/human/wholebodylifter2d.txt") +
-          (which == Case::WithExo ? "/authors-solutions/exo" : "/authors-solutions/human");
+    dir = authorsSolutionDirectory(which);
   } catch (const RigidBodyDynamics::Errors::RBDLInvalidFileError&) {
     return std::nullopt;
   }
   const AuthorsSolution a = loadAuthorsSolution(dir, which);
-  LiftFormulation f;
-  f.lumbar_coupling_in_dynamics = false;
-  f.authors_boundary_conditions = true;
-  f.floor_rows = false;
-  f.physiological_ranges = false;
-  f.wrist_passive_scale = which == Case::WithExo ? 1. : 0.;
-  LiftShootingSystem system(which, study.settings.intervals, f);
+  LiftShootingSystem system(which, study.settings.intervals, authorsFormulation(which));
   ocp::MultipleShootingProblem problem(system, study.problem->phases());
   const LiftModel& lift = system.model();
   const std::vector<std::string> names = lift.coordinateNames();

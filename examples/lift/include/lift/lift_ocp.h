@@ -62,6 +62,12 @@ struct LiftFormulation {
   double wrist_passive_scale = 0.;
 };
 
+/// The authors' formulation of a case, as their converged solutions show it:
+/// their node rows, the lumbar coupling as a node row, no floor rows, the
+/// joint bounds of §7.6, and their wrist (passive torque in the exo solution
+/// only).
+LiftFormulation authorsFormulation(Case which);
+
 /// The independent coordinates of the compact formulation (indices into q):
 /// hip, knee, ankle, lumbar 1, neck, shoulder, elbow, wrist.
 std::vector<int> compactIndependentCoordinates(const Coordinates& c);
