@@ -75,6 +75,44 @@ if(SINEW_BUILD_ADDON_URDFREADER)
   set_tests_properties(urdf_inspect_json PROPERTIES PASS_REGULAR_EXPRESSION "\"qdot_size\": 12")
   add_test(NAME urdf_inspect_missing_file COMMAND rbdl-urdf-inspect /nonexistent.urdf)
   set_tests_properties(urdf_inspect_missing_file PROPERTIES WILL_FAIL TRUE)
+  # Valid robots whose mass is all in the root (merged into the world body): the tool prints
+  # what it can instead of ending on CalcCenterOfMass's exception; JSON stays valid JSON.
+  set(_inspect ${CMAKE_CURRENT_BINARY_DIR}/urdf-inspect)
+  set(_inertia "<inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/>")
+  set(_limit "<axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>")
+  file(WRITE ${_inspect}/single_link.urdf "<robot name=\"single\"><link name=\"base\"><inertial>"
+    "<mass value=\"2\"/>${_inertia}</inertial></link></robot>\n")
+  file(WRITE ${_inspect}/root_mass.urdf "<robot name=\"root_mass\"><link name=\"base\"><inertial>"
+    "<mass value=\"5\"/>${_inertia}</inertial></link><link name=\"arm\"/>"
+    "<joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"arm\"/>${_limit}"
+    "</joint></robot>\n")
+  # Body origins 1e308 + 1e308 m: not finite, printed as null in JSON.
+  set(_far "")
+  foreach(_link a b)
+    string(APPEND _far "<link name=\"${_link}\"><inertial><mass value=\"1\"/>${_inertia}</inertial></link>")
+  endforeach()
+  file(WRITE ${_inspect}/far.urdf "<robot name=\"far\"><link name=\"base\"/>${_far}"
+    "<joint name=\"j1\" type=\"revolute\"><parent link=\"base\"/><child link=\"a\"/>"
+    "<origin xyz=\"1e308 0 0\"/>${_limit}</joint>"
+    "<joint name=\"j2\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+    "<origin xyz=\"1e308 0 0\"/>${_limit}</joint></robot>\n")
+  foreach(_robot single_link root_mass)
+    add_test(NAME urdf_inspect_${_robot} COMMAND rbdl-urdf-inspect ${_inspect}/${_robot}.urdf)
+    set_tests_properties(urdf_inspect_${_robot} PROPERTIES
+      PASS_REGULAR_EXPRESSION "No movable mass: no centre of mass\nMass fixed to the world [25] kg")
+  endforeach()
+  # A JSON answer must parse with Python's strict reader (no inf, nan, Infinity or NaN); a
+  # robot the reader refuses must end with the tool's error line and status 1, never a signal.
+  set(_strict_json "import json, sys\ndef bad(c): sys.exit('not finite: ' + c)\njson.load(sys.stdin, parse_constant=bad)\nprint('strict json ok')")
+  foreach(_robot single_link root_mass far)
+    add_test(NAME urdf_inspect_json_${_robot}
+      COMMAND sh -c "out=$(\"$0\" --json \"$1\" 2>&1); status=$?; if [ $status -eq 0 ]; then printf '%s' \"$out\" | /usr/bin/python3 -c \"$2\"; else printf '%s\\n' \"$out\" | grep '^rbdl-urdf-inspect: error: ' && echo \"exit status $status\"; fi"
+              $<TARGET_FILE:rbdl-urdf-inspect> ${_inspect}/${_robot}.urdf "${_strict_json}")
+    set_tests_properties(urdf_inspect_json_${_robot} PROPERTIES
+      PASS_REGULAR_EXPRESSION "strict json ok|exit status 1")
+  endforeach()
+  set_tests_properties(urdf_inspect_json_single_link urdf_inspect_json_root_mass PROPERTIES
+    PASS_REGULAR_EXPRESSION "strict json ok")
 endif()
 
 if(SINEW_BUILD_ADDON_MUSCLE)
