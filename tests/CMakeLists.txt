@@ -160,6 +160,8 @@ if(TARGET sinew_lift)
     target_link_libraries(test_lift_models PRIVATE Sinew::urdfreader)
     target_compile_definitions(test_lift_models PRIVATE SINEW_TEST_URDFREADER)
   endif()
+  sinew_add_test(test_lift_output lift/test_staged_folder.cc)
+  target_link_libraries(test_lift_output PRIVATE sinew_lift)
   sinew_add_test(test_lift_analysis lift/test_lift_analysis.cc)
   target_link_libraries(test_lift_analysis PRIVATE sinew_lift)
   target_compile_definitions(test_lift_analysis PRIVATE

@@ -28,7 +28,7 @@ endif()
 
 if(BUILD_TESTING)
   set(_stoop2 ${PROJECT_SOURCE_DIR}/data/stoop2)
-  set(_out ${CMAKE_CURRENT_BINARY_DIR}/test-output)
+  set(_out ${CMAKE_CURRENT_BINARY_DIR}/test-results)
   file(MAKE_DIRECTORY ${_out})
   add_test(NAME lift_analyze COMMAND lift-analyze --data ${_stoop2} --out ${_out}/analysis)
   set_tests_properties(lift_analyze PROPERTIES
@@ -45,7 +45,7 @@ if(BUILD_TESTING)
   # A malformed controls file: a clear error, a non-zero exit, no result folder left behind.
   file(WRITE ${_out}/bad_controls.csv "t,a1\n0.0,0.1\n")
   add_test(NAME lift_simulate_bad_controls
-           COMMAND sh -c "! '$<TARGET_FILE:lift-simulate>' --controls '${_out}/bad_controls.csv' --out '${_out}/bad' && test ! -e '${_out}/bad' && test ! -e '${_out}/bad.partial'")
+           COMMAND sh -c "! '$<TARGET_FILE:lift-simulate>' --controls '${_out}/bad_controls.csv' --out '${_out}/bad' && test ! -e '${_out}/bad' && ! ls -d '${_out}/bad.partial'* 2>/dev/null")
   add_test(NAME lift_study_bad_solver
            COMMAND lift-study --quick --solver simplex --no-plots --out ${_out}/bad-solver)
   set_tests_properties(lift_study_bad_solver PROPERTIES
@@ -81,4 +81,37 @@ if(BUILD_TESTING)
     PASS_REGULAR_EXPRESSION "unknown case 'robot'")
   set_tests_properties(lift_simulate_bad_controls PROPERTIES
     PASS_REGULAR_EXPRESSION "bad_controls.csv:2: expected 19 columns, got 2")
+
+  # Result folders never delete a user's files (issue 28): each case in a fresh directory
+  # holding thesis.tex, sub/figure.png and a user folder results/ with my_notes.txt.
+  # _setup: sh commands that make that directory for the test named @TEST@ and enter it.
+  set(_setup "rm -rf '${_out}/user-files/@TEST@' && mkdir -p '${_out}/user-files/@TEST@/work/sub' '${_out}/user-files/@TEST@/work/results' && cd '${_out}/user-files/@TEST@/work' && echo tex > thesis.tex && echo png > sub/figure.png && echo notes > results/my_notes.txt")
+  set(_intact "cat thesis.tex sub/figure.png results/my_notes.txt; ls -a | tr '\\n' ' '")
+  # name:folder given:folder the message names (a user folder is named normalised).
+  foreach(_case dot:.:. dot_slash:./:./ parent:..:.. parent_slash:../:../ sub_parent:sub/..:sub/..
+                user_folder:results:results user_folder_slash:results/:results)
+    string(REPLACE ":" ";" _case "${_case}")
+    list(GET _case 0 _name)
+    list(GET _case 1 _folder)
+    list(GET _case 2 _named)
+    string(REPLACE "@TEST@" "out_${_name}" _setup_${_name} "${_setup}")
+    add_test(NAME lift_analyze_out_${_name}
+             COMMAND sh -c "${_setup_${_name}} && '$<TARGET_FILE:lift-analyze>' --no-plots --out '${_folder}'; echo \"exit status $?\"; ${_intact}")
+    set_tests_properties(lift_analyze_out_${_name} PROPERTIES
+      PASS_REGULAR_EXPRESSION "lift-analyze: error: cannot write the results into '${_named}'.*--out.*exit status 1\ntex\npng\nnotes\n\\. \\.\\. results sub thesis.tex "
+      FAIL_REGULAR_EXPRESSION "partial")
+  endforeach()
+  string(REPLACE "@TEST@" "rerun" _setup_rerun "${_setup}")
+  string(REPLACE "@TEST@" "sigterm" _setup_sigterm "${_setup}")
+  # A result folder it wrote itself is replaced on a re-run; one with a user's file added is not.
+  add_test(NAME lift_analyze_rerun
+           COMMAND sh -c "${_setup_rerun} && for run in 1 2; do '$<TARGET_FILE:lift-analyze>' --no-plots --out analysis > /dev/null && echo \"run $run ok\"; done; echo notes > analysis/my_notes.txt; '$<TARGET_FILE:lift-analyze>' --no-plots --out analysis; echo \"exit status $?\"; cat analysis/my_notes.txt; ls analysis | tr '\\n' ' '")
+  set_tests_properties(lift_analyze_rerun PROPERTIES
+    PASS_REGULAR_EXPRESSION "run 1 ok\nrun 2 ok\n.*holds 'my_notes.txt', which the earlier run did not write.*exit status 1\nnotes\nanalysis.json human_box.urdf human_box_exo.urdf my_notes.txt timeseries.csv ")
+  # SIGTERM while lift-study solves (its staging folder exists): no staging folder is left.
+  add_test(NAME lift_study_sigterm
+           COMMAND sh -c "${_setup_sigterm} || exit 1; ('$<TARGET_FILE:lift-study>' --quick --no-plots --out study > log 2>&1 & echo $! > pid; wait) & for i in $(seq 600); do ls -d study.partial-* > /dev/null 2>&1 && echo staged && break; sleep 0.1; done; kill -TERM $(cat pid); wait; ls -a | tr '\\n' ' '")
+  set_tests_properties(lift_study_sigterm PROPERTIES
+    PASS_REGULAR_EXPRESSION "staged\n\\. \\.\\. log pid results sub thesis.tex "
+    FAIL_REGULAR_EXPRESSION "partial" TIMEOUT 120)
 endif()

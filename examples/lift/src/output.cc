@@ -5,12 +5,22 @@
 
 #include <rbdl/rbdl_errors.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <mutex>
+#include <set>
 
 namespace sinew {
 namespace lift {
@@ -18,15 +28,209 @@ namespace lift {
 namespace fs = std::filesystem;
 using RigidBodyDynamics::Errors::RBDLInvalidFileError;
 
-StagedFolder::StagedFolder(std::string folder)
-    : folder_(std::move(folder)), staging_(folder_ + ".partial") {
+namespace {
+
+// The staging folders of the live StagedFolders, for the signal handler: fixed
+// storage, since a handler may not allocate or lock.
+constexpr int kSignalSlots = 8;
+constexpr size_t kSlotPath = 4096;
+std::atomic<bool> slot_used[kSignalSlots];
+char slot_path[kSignalSlots][kSlotPath];
+std::mutex slots_mutex;  // registration only (never taken by the handler)
+int live_slots = 0;
+struct sigaction previous_int, previous_term;
+
+/// Removes a staging folder with async-signal-safe calls only: its entries
+/// (files, empty folders), then the folder.
+void removeStagingFromHandler(const char* path) {
+#ifdef __linux__
+  const int fd = ::open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd >= 0) {
+    alignas(8) char buffer[4096];
+    for (int round = 0; round < 1000; ++round) {
+      ::lseek(fd, 0, SEEK_SET);
+      const long n = ::syscall(SYS_getdents64, fd, buffer, sizeof buffer);
+      if (n <= 0) break;
+      bool removed = false;
+      for (long offset = 0; offset < n;) {
+        struct Entry {
+          uint64_t ino;
+          int64_t off;
+          unsigned short reclen;
+          unsigned char type;
+          char name[1];
+        };
+        const Entry* e = reinterpret_cast<const Entry*>(buffer + offset);
+        offset += e->reclen;
+        const char* name = e->name;
+        if (name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && name[2] == '\0'))) continue;
+        if (::unlinkat(fd, name, 0) == 0 || ::unlinkat(fd, name, AT_REMOVEDIR) == 0) removed = true;
+      }
+      if (!removed) break;
+    }
+    ::close(fd);
+  }
+#endif
+  ::rmdir(path);
+}
+
+void onTerminatingSignal(int signal_number) {
+  for (int k = 0; k < kSignalSlots; ++k)
+    if (slot_used[k].load(std::memory_order_acquire)) removeStagingFromHandler(slot_path[k]);
+  // Then what the signal did before: by default, end the program by it.
+  ::sigaction(signal_number, signal_number == SIGINT ? &previous_int : &previous_term, nullptr);
+  ::raise(signal_number);
+}
+
+int registerStaging(const std::string& path) {
+  if (path.size() >= kSlotPath) return -1;
+  std::lock_guard<std::mutex> lock(slots_mutex);
+  for (int k = 0; k < kSignalSlots; ++k) {
+    if (slot_used[k].load()) continue;
+    std::memcpy(slot_path[k], path.c_str(), path.size() + 1);
+    slot_used[k].store(true, std::memory_order_release);
+    if (live_slots++ == 0) {
+      struct sigaction action {};
+      action.sa_handler = onTerminatingSignal;
+      sigemptyset(&action.sa_mask);
+      // A signal the program ignores (SIGINT in a background job) stays ignored.
+      ::sigaction(SIGINT, nullptr, &previous_int);
+      ::sigaction(SIGTERM, nullptr, &previous_term);
+      if (previous_int.sa_handler != SIG_IGN) ::sigaction(SIGINT, &action, nullptr);
+      if (previous_term.sa_handler != SIG_IGN) ::sigaction(SIGTERM, &action, nullptr);
+    }
+    return k;
+  }
+  return -1;  // more live folders than slots: those are not cleaned on a signal
+}
+
+void unregisterStaging(int slot) {
+  if (slot < 0) return;
+  std::lock_guard<std::mutex> lock(slots_mutex);
+  slot_used[slot].store(false, std::memory_order_release);
+  if (--live_slots == 0) {
+    ::sigaction(SIGINT, &previous_int, nullptr);
+    ::sigaction(SIGTERM, &previous_term, nullptr);
+  }
+}
+
+/// What a marker file says: the entries its program wrote and whether the
+/// result was complete; `valid` false when there is no readable marker.
+struct Marker {
+  bool valid = false, complete = false;
+  std::set<std::string> entries;
+};
+
+Marker readMarker(const fs::path& folder) {
+  Marker m;
+  std::ifstream in(folder / StagedFolder::kMarkerFile);
+  std::string line;
+  if (!in || !std::getline(in, line) || line != "sinew-results 1") return m;
+  m.valid = true;
+  while (std::getline(in, line)) {
+    if (line.rfind("entry ", 0) == 0) m.entries.insert(line.substr(6));
+    if (line == "status complete") m.complete = true;
+  }
+  return m;
+}
+
+std::string refusal(const std::string& folder, const std::string& program, const std::string& why) {
+  return "cannot write the results into '" + folder + "': " + why +
+         "; choose another folder with --out (" + program + " replaces only folders it wrote)";
+}
+
+/// Throws unless `target` may be replaced by a result of `program`: it does
+/// not exist, is an empty folder, or is a result folder holding only what its
+/// marker lists.
+void checkReplaceable(const fs::path& target, const std::string& program) {
   std::error_code ec;
-  fs::remove_all(staging_, ec);
-  if (!fs::create_directories(staging_, ec) || ec)
-    throw RBDLInvalidFileError("cannot create the folder '" + staging_ + "': " + ec.message());
+  const fs::file_status status = fs::symlink_status(target, ec);
+  if (status.type() == fs::file_type::not_found) return;
+  const std::string name = target.string();
+  if (ec) throw RBDLInvalidFileError(refusal(name, program, ec.message()));
+  if (fs::is_symlink(status))
+    throw RBDLInvalidFileError(refusal(name, program, "it is a symbolic link"));
+  if (!fs::is_directory(status))
+    throw RBDLInvalidFileError(refusal(name, program, "it exists and is not a folder"));
+  const Marker marker = readMarker(target);
+  for (fs::directory_iterator it(target, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string entry = it->path().filename().string();
+    if (marker.valid && (entry == StagedFolder::kMarkerFile || marker.entries.count(entry)))
+      continue;
+    throw RBDLInvalidFileError(refusal(
+        name, program,
+        marker.valid ? "it holds '" + entry + "', which the earlier run did not write"
+                     : "it is a folder that no Sinew program wrote (it holds '" + entry + "')"));
+  }
+  if (ec) throw RBDLInvalidFileError(refusal(name, program, ec.message()));
+}
+
+/// `folder` without trailing separators and "." / ".." steps; throws for the
+/// folders no program may replace: the root, the working directory and its parents.
+std::string normalisedResultFolder(const std::string& folder, const std::string& program) {
+  if (folder.empty()) throw RBDLInvalidFileError("expected a result folder, got ''");
+  fs::path path = fs::path(folder).lexically_normal();
+  while (!path.empty() && !path.has_filename() && path != path.root_path())
+    path = path.parent_path();  // "res/" -> "res"
+  const std::string reason = "it is the working directory, one of its parents or the root";
+  if (path.empty() || path == "." || path == ".." || path.filename() == ".." ||
+      path == path.root_path())
+    throw RBDLInvalidFileError(refusal(folder, program, reason));
+  std::error_code ec;
+  const fs::path cwd = fs::current_path(ec);
+  for (const fs::path& form :
+       {fs::absolute(path, ec).lexically_normal(), fs::weakly_canonical(path, ec)}) {
+    if (ec || form.empty()) continue;
+    fs::path trimmed = form;
+    while (!trimmed.has_filename() && trimmed != trimmed.root_path())
+      trimmed = trimmed.parent_path();
+    if (trimmed == trimmed.root_path())
+      throw RBDLInvalidFileError(refusal(folder, program, reason));
+    // Is the working directory inside (or equal to) the folder?
+    const fs::path rest = cwd.lexically_relative(trimmed);
+    if (!rest.empty() && *rest.begin() != "..")
+      throw RBDLInvalidFileError(refusal(folder, program, reason));
+  }
+  return path.string();
+}
+
+/// A name next to `base` that nothing has: base, base-2, base-3 ...
+fs::path unusedName(const std::string& base) {
+  std::error_code ec;
+  for (int n = 1; n < 1000; ++n) {
+    const fs::path candidate = n == 1 ? base : base + "-" + std::to_string(n);
+    if (fs::symlink_status(candidate, ec).type() == fs::file_type::not_found) return candidate;
+  }
+  throw RBDLInvalidFileError("cannot find an unused name next to '" + base + "'");
+}
+
+}  // namespace
+
+StagedFolder::StagedFolder(std::string folder, std::string program)
+    : folder_(normalisedResultFolder(folder, program)), program_(std::move(program)) {
+  checkReplaceable(folder_, program_);
+  std::error_code ec;
+  const fs::path parent = fs::path(folder_).parent_path();
+  if (!parent.empty()) fs::create_directories(parent, ec);
+  if (ec)
+    throw RBDLInvalidFileError("cannot create the folder '" + parent.string() +
+                               "': " + ec.message());
+  // A fresh folder of our own: create_directory() fails on an existing one.
+  const std::string base = folder_ + ".partial-" + std::to_string(::getpid());
+  for (int n = 1; n < 1000 && staging_.empty(); ++n) {
+    const std::string candidate = n == 1 ? base : base + "-" + std::to_string(n);
+    if (fs::create_directory(candidate, ec) && !ec)
+      staging_ = candidate;
+    else if (ec && ec != std::errc::file_exists)
+      throw RBDLInvalidFileError("cannot create the folder '" + candidate + "': " + ec.message());
+  }
+  if (staging_.empty())
+    throw RBDLInvalidFileError("cannot create a staging folder next to '" + folder_ + "'");
+  signal_slot_ = registerStaging(fs::absolute(staging_).string());
 }
 
 StagedFolder::~StagedFolder() {
+  unregisterStaging(signal_slot_);
   if (committed_) return;
   std::error_code ec;
   fs::remove_all(staging_, ec);
@@ -36,14 +240,44 @@ std::string StagedFolder::file(const std::string& name) const {
   return staging_ + "/" + name;
 }
 
-void StagedFolder::commit() {
+std::string StagedFolder::commit(bool complete) {
+  std::string marker = "sinew-results 1\nprogram " + program_ + "\nstatus " +
+                       (complete ? "complete" : "incomplete") + "\n";
   std::error_code ec;
-  fs::remove_all(folder_, ec);
-  fs::rename(staging_, folder_, ec);
-  if (ec)
-    throw RBDLInvalidFileError("cannot move '" + staging_ + "' to '" + folder_ +
-                               "': " + ec.message());
+  for (fs::directory_iterator it(staging_, ec), end; !ec && it != end; it.increment(ec))
+    marker += "entry " + it->path().filename().string() + "\n";
+  writeTextFile(file(kMarkerFile), marker);
+
+  // An unfinished run never replaces a complete result: it goes beside it.
+  std::string target = folder_;
+  if (!complete && readMarker(folder_).complete) target = folder_ + ".interrupted";
+  checkReplaceable(target, program_);
+  if (fs::symlink_status(target, ec).type() == fs::file_type::not_found) {
+    fs::rename(staging_, target, ec);
+    if (ec)
+      throw RBDLInvalidFileError("cannot move '" + staging_ + "' to '" + target +
+                                 "': " + ec.message());
+  } else {
+    // Set the earlier result aside, move the new one in, then delete the earlier one
+    // (checkReplaceable: only what its program wrote); put it back if the move fails.
+    const fs::path aside = unusedName(target + ".old-" + std::to_string(::getpid()));
+    fs::rename(target, aside, ec);
+    if (ec)
+      throw RBDLInvalidFileError("cannot move the earlier result '" + target +
+                                 "' aside: " + ec.message());
+    fs::rename(staging_, target, ec);
+    if (ec) {
+      std::error_code restore;
+      fs::rename(aside, target, restore);
+      throw RBDLInvalidFileError("cannot move '" + staging_ + "' to '" + target +
+                                 "': " + ec.message());
+    }
+    fs::remove_all(aside, ec);
+  }
   committed_ = true;
+  unregisterStaging(signal_slot_);
+  signal_slot_ = -1;
+  return target;
 }
 
 void writeTextFile(const std::string& path, const std::string& text) {

@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   const bool plots = !no_plots;
   try {
     const std::string data_dir = findTrialDirectory(data_option);
-    StagedFolder out(out_dir);
+    StagedFolder out(out_dir, "lift-analyze");
     const LiftModel human(Case::HumanOnly), exo(Case::WithExo);
     const LiftMuscles muscles(human);
 
@@ -176,8 +176,8 @@ int main(int argc, char** argv) {
     writeUrdf(exo.model(), "sinew_lift_human_box_exo", out.file("human_box_exo.urdf"));
     if (plots) runPlotScript("analysis", out.file(""));
     writeTextFile(out.file("analysis.json"), root.str() + "\n");
-    out.commit();
-    std::cout << "Wrote " << out_dir << "/analysis.json, timeseries.csv, *.urdf"
+    const std::string written = out.commit();
+    std::cout << "Wrote " << written << "/analysis.json, timeseries.csv, *.urdf"
               << (plots ? ", *.png" : "") << "\n";
     return 0;
   } catch (const std::exception& e) {

@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
       controls = ControlSchedule::constant(u);
       source = "static start-pose activations";
     }
-    StagedFolder out(out_dir);
+    StagedFolder out(out_dir, "lift-simulate");
     std::cout << "Simulating " << caseName(which) << " model, phase " << phaseName(options.phase)
               << ", " << options.duration << " s, " << source << ", RKF45 atol "
               << options.integrator.absolute_tolerance << " rtol "
@@ -168,8 +168,8 @@ int main(int argc, char** argv) {
         .add("final_pelvis_z_m", last.q[c.pelvis_z]);
     if (plots) runPlotScript("simulation", out.file(""));
     writeTextFile(out.file("summary.json"), summary.str() + "\n");
-    out.commit();
-    std::cout << "Wrote " << out_dir << "/summary.json, trajectory.csv" << (plots ? ", *.png" : "")
+    const std::string written = out.commit();
+    std::cout << "Wrote " << written << "/summary.json, trajectory.csv" << (plots ? ", *.png" : "")
               << "\n";
     return 0;
   } catch (const std::exception& e) {

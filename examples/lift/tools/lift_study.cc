@@ -282,7 +282,7 @@ int main(int argc, char** argv) {
       for (VectorNd& x : guess.states)
         x = compact_system->reducedState(x);
     problem.setInitialGuess(guess);
-    StagedFolder out(out_dir);
+    StagedFolder out(out_dir, "lift-study");
     std::cout << "Lift study, case " << caseName(settings.which) << ", solver " << solver << ", "
               << formulation << " formulation: " << settings.intervals[0] << "/"
               << settings.intervals[1] << "/" << settings.intervals[2] << " intervals, "
@@ -493,8 +493,12 @@ int main(int argc, char** argv) {
       runPlotScript("study", out.file(""),
                     compare_with.empty() ? std::vector<std::string>{}
                                          : std::vector<std::string>{compare_with});
-    out.commit();
-    std::cout << "Wrote " << out_dir
+    // A run that did not converge (Ctrl-C, a limit) keeps an earlier converged result.
+    const std::string written = out.commit(r.converged);
+    if (written != out.folder())
+      std::cout << "Kept the earlier converged result in " << out.folder()
+                << "; this run did not converge, its results are in " << written << "\n";
+    std::cout << "Wrote " << written
               << "/summary.json, trajectory.csv, nodes.csv, forces.csv, durations.csv"
               << (plots ? ", *.png" : "") << "\n";
     return r.converged ? 0 : 3;

@@ -1,6 +1,7 @@
 // Result folders of the lift programs: written in a staging folder and moved
 // into place only when complete, so a failed run never leaves files that look
-// like results; small JSON and CSV writers; the plotting script.
+// like results and a run never deletes a user's files; small JSON and CSV
+// writers; the plotting script.
 #ifndef SINEW_LIFT_OUTPUT_H
 #define SINEW_LIFT_OUTPUT_H
 
@@ -11,11 +12,26 @@
 namespace sinew {
 namespace lift {
 
-/// A result folder staged as "<folder>.partial" until commit().
+/// A result folder that is written in a staging folder of its own and moved
+/// into place only when complete, and that never deletes what its program did
+/// not write. The staging folder "<folder>.partial-<pid>[-<n>]" is created
+/// fresh (an existing folder of that name is left alone); a failed run, an
+/// exception or SIGINT / SIGTERM removes it. The folder itself is replaced
+/// only when it does not exist, is empty, or holds the marker file
+/// (kMarkerFile) of an earlier result and nothing that marker does not list.
 class StagedFolder {
  public:
-  /// Creates an empty "<folder>.partial". Throws RBDLInvalidFileError when it cannot.
-  explicit StagedFolder(std::string folder);
+  /// The file in each result folder that lists what the program wrote there
+  /// and whether the result is complete (a converged study, say).
+  static constexpr const char* kMarkerFile = ".sinew-results";
+
+  /// Checks `folder` and creates its staging folder (and the folder's parents).
+  /// Refuses, with RBDLInvalidFileError naming the folder and suggesting
+  /// --out: "", "/", the working directory or any of its parents (".", "..",
+  /// "sub/..", trailing-slash forms, absolute spellings), a symbolic link, a
+  /// file, and an existing folder that `program` cannot replace (see commit()).
+  /// While the object lives, SIGINT and SIGTERM first remove its staging folder.
+  explicit StagedFolder(std::string folder, std::string program = "sinew");
   /// Removes the staging folder unless commit() succeeded.
   ~StagedFolder();
   StagedFolder(const StagedFolder&) = delete;
@@ -23,13 +39,22 @@ class StagedFolder {
 
   /// Path of a file inside the staging folder.
   std::string file(const std::string& name) const;
-  /// Replaces <folder> by the staged folder.
-  void commit();
+  /// Writes the marker and moves the staged folder into place; returns where
+  /// the results now are. That is folder(), unless `complete` is false and
+  /// folder() holds a complete earlier result: the earlier result is kept and
+  /// this one goes to "<folder>.interrupted" (replaced under the same rules).
+  /// Throws RBDLInvalidFileError, with the staged results left to the
+  /// destructor, when the target holds anything this program did not write.
+  std::string commit(bool complete = true);
+  /// The result folder (normalised: no trailing separator).
   const std::string& folder() const { return folder_; }
+  /// The staging folder.
+  const std::string& staging() const { return staging_; }
 
  private:
-  std::string folder_, staging_;
+  std::string folder_, staging_, program_;
   bool committed_ = false;
+  int signal_slot_ = -1;
 };
 
 /// Writes text to a file; throws RBDLInvalidFileError naming it on failure.
