@@ -50,10 +50,11 @@ if(BUILD_TESTING)
            COMMAND lift-study --quick --solver simplex --no-plots --out ${_out}/bad-solver)
   set_tests_properties(lift_study_bad_solver PROPERTIES
     PASS_REGULAR_EXPRESSION "unknown solver 'simplex': expected 'ipopt' or 'slsqp'")
-  # lift-study --quick from the naive guess, then a schema check of summary.json. The Release
-  # build also requires convergence by the re-check (violation <= 1e-6, KKT residual <= 1e-5;
-  # 205 iterations, 74 s in a local ctest -j2 run); the sanitizer build, several times slower, runs
-  # 240 s of it and checks the schema only.
+  # lift-study --quick from the naive guess, then a schema check of summary.json (of this
+  # run: the folders are removed first, since a run that does not converge would otherwise
+  # keep an earlier converged result and write its own beside it). The Release build also
+  # requires convergence by the re-check (violation <= 1e-6, KKT residual <= 1e-5); the
+  # sanitizer build, several times slower, runs part of the solve and checks the schema only.
   if(SINEW_SANITIZE)
     set(_study_limit 240)
     set(_study_check "")
@@ -62,18 +63,18 @@ if(BUILD_TESTING)
     set(_study_check "--require-converged")
   endif()
   add_test(NAME lift_study_quick
-           COMMAND sh -c "'$<TARGET_FILE:lift-study>' --quick --time-limit ${_study_limit} --no-plots --data '${_stoop2}' --out '${_out}/quick' || true; /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/lift/check_study_summary.py' '${_out}/quick' ${_study_check}")
+           COMMAND sh -c "rm -rf '${_out}/quick' '${_out}/quick.interrupted'; '$<TARGET_FILE:lift-study>' --quick --time-limit ${_study_limit} --no-plots --data '${_stoop2}' --out '${_out}/quick' || true; /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/lift/check_study_summary.py' '${_out}/quick' ${_study_check}")
   set_tests_properties(lift_study_quick PROPERTIES
     PASS_REGULAR_EXPRESSION "schema ok" TIMEOUT 1200 PROCESSORS 2)
   # The compact formulation (reduced coordinates, 6/4/6 intervals, 580 variables): with Ipopt
-  # it converges from the naive guess (212 iterations, 120 s on a quiet machine); SLSQP runs
-  # 90 s of its solve for the schema check (its converged run is the README's benchmark).
+  # it converges from the naive guess; SLSQP, far slower to converge, runs part of its solve
+  # for the schema check.
   add_test(NAME lift_study_compact_quick
-           COMMAND sh -c "'$<TARGET_FILE:lift-study>' --quick --formulation compact --time-limit ${_study_limit} --no-plots --data '${_stoop2}' --out '${_out}/compact' || true; /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/lift/check_study_summary.py' '${_out}/compact' ${_study_check}")
+           COMMAND sh -c "rm -rf '${_out}/compact' '${_out}/compact.interrupted'; '$<TARGET_FILE:lift-study>' --quick --formulation compact --time-limit ${_study_limit} --no-plots --data '${_stoop2}' --out '${_out}/compact' || true; /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/lift/check_study_summary.py' '${_out}/compact' ${_study_check}")
   set_tests_properties(lift_study_compact_quick PROPERTIES
     PASS_REGULAR_EXPRESSION "schema ok" TIMEOUT 1200 PROCESSORS 2)
   add_test(NAME lift_study_compact_slsqp
-           COMMAND sh -c "'$<TARGET_FILE:lift-study>' --quick --solver slsqp --time-limit 90 --no-plots --data '${_stoop2}' --out '${_out}/compact-slsqp' || true; /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/lift/check_study_summary.py' '${_out}/compact-slsqp'")
+           COMMAND sh -c "rm -rf '${_out}/compact-slsqp' '${_out}/compact-slsqp.interrupted'; '$<TARGET_FILE:lift-study>' --quick --solver slsqp --time-limit 90 --no-plots --data '${_stoop2}' --out '${_out}/compact-slsqp' || true; /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/lift/check_study_summary.py' '${_out}/compact-slsqp'")
   set_tests_properties(lift_study_compact_slsqp PROPERTIES
     PASS_REGULAR_EXPRESSION "schema ok" TIMEOUT 600 PROCESSORS 2)
   add_test(NAME lift_study_bad_case COMMAND lift-study --case robot --out ${_out}/bad-case)
