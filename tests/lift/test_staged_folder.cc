@@ -57,6 +57,11 @@ class StagedFolderTest : public ::testing::Test {
     writeTextFile(out.file("summary.json"), text);
     out.commit(complete);
   }
+  /// A run that fails after staging `text`: its StagedFolder is destroyed without commit.
+  static void failedRun(const std::string& folder, const std::string& text) {
+    StagedFolder failing(folder, "test-program");
+    writeTextFile(failing.file("summary.json"), text);
+  }
   /// Entries of the working directory whose name starts with `prefix`.
   static int countEntries(const std::string& prefix) {
     int n = 0;
@@ -76,8 +81,13 @@ TEST_F(StagedFolderTest, WritesANewFolderWithItsMarker) {
   EXPECT_EQ(countEntries("results"), 1);  // no staging folder left
 }
 
-TEST_F(StagedFolderTest, ReplacesItsOwnEarlierResult) {
+// A failed run leaves no staging folder and keeps the earlier result; a successful one
+// replaces it.
+TEST_F(StagedFolderTest, ReplacesItsOwnEarlierResultOnlyWhenARunSucceeds) {
   writeResult("results", "first");
+  failedRun("results", "half");
+  EXPECT_EQ(readFile("results/summary.json"), "first");
+  EXPECT_EQ(countEntries("results"), 1);
   writeResult("results", "second");
   EXPECT_EQ(readFile("results/summary.json"), "second");
   EXPECT_EQ(countEntries("results"), 1);
@@ -163,25 +173,12 @@ TEST_F(StagedFolderTest, KeepsAUserFolderNamedLikeTheStagingFolder) {
     fs::create_directory(name);
     writeTextFile(name + "/keep.txt", "mine");
   }
-  {
-    StagedFolder failing("results", "test-program");  // destroyed without commit: a failed run
-    writeTextFile(failing.file("summary.json"), "{}");
-  }
+  failedRun("results", "{}");
   writeResult("results", "ok");
   EXPECT_EQ(readFile("results.partial/keep.txt"), "mine");
   EXPECT_EQ(readFile("results.partial-" + std::to_string(::getpid()) + "/keep.txt"), "mine");
   EXPECT_EQ(readFile("results/summary.json"), "ok");
   EXPECT_EQ(countEntries("results"), 3);
-}
-
-TEST_F(StagedFolderTest, AFailedRunLeavesNoStagingFolderAndKeepsTheEarlierResult) {
-  writeResult("results", "earlier");
-  {
-    StagedFolder failing("results", "test-program");
-    writeTextFile(failing.file("summary.json"), "half");
-  }
-  EXPECT_EQ(readFile("results/summary.json"), "earlier");
-  EXPECT_EQ(countEntries("results"), 1);
 }
 
 TEST_F(StagedFolderTest, AnUnfinishedRunKeepsACompleteEarlierResult) {
