@@ -1,5 +1,6 @@
-"""The module's results equal the C++ library's on the shared URDF models: the same states are
-evaluated by tests/python/reference_values.cc (printed with 17 digits) and through Python."""
+"""The module's results equal the C++ library's on the URDF models of data/models: the same
+states are evaluated by tests/python/reference_values.cc (printed with 17 digits) and through
+Python."""
 
 import numpy as np
 import pytest
@@ -15,7 +16,8 @@ TIGHT = dict(rtol=1e-13, atol=1e-13)
 def reference_models(reference):
     models = reference["models"]
     if not models:
-        pytest.skip("no shared model was found by the reference program")
+        # The models ship with the repository (data/models): none found is a failure.
+        pytest.fail("the reference program found none of the URDF models of data/models")
     return models
 
 
