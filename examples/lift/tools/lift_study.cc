@@ -700,15 +700,19 @@ std::string siblingResults(const std::string& out_dir, Case which) {
   return std::filesystem::exists(sibling / "summary.json") ? sibling.string() : "";
 }
 
-void plotAndCommit(const StudyOptions& o, Case which, StagedFolder& out) {
+void plotAndCommit(const StudyOptions& o, Case which, bool converged, StagedFolder& out) {
   const std::string compare_with =
       !o.compare_with.empty() ? o.compare_with : siblingResults(out.folder(), which);
   if (!o.no_plots)
     runPlotScript(
         "study", out.file(""),
         compare_with.empty() ? std::vector<std::string>{} : std::vector<std::string>{compare_with});
-  out.commit();
-  std::cout << "Wrote " << out.folder()
+  // A run that did not converge (Ctrl-C, a limit) keeps an earlier converged result.
+  const std::string written = out.commit(converged);
+  if (written != out.folder())
+    std::cout << "Kept the earlier converged result in " << out.folder()
+              << "; this run did not converge, its results are in " << written << "\n";
+  std::cout << "Wrote " << written
             << "/summary.json, trajectory.csv, nodes.csv, forces.csv, durations.csv"
             << (o.no_plots ? "" : ", *.png") << "\n";
 }
@@ -722,11 +726,11 @@ int runOneStart(const StudyOptions& o, const std::string& start) {
   Study study = setUp(o);
   const ocp::ShootingTrajectory guess = startGuess(study, start, o);
   study.solver_options.warm_start = start == "warm" || start == "authors";
-  StagedFolder out(o.out_dir);
+  StagedFolder out(o.out_dir, "lift-study");
   ocp::ShootingTrajectory t;
   const SolveOutcome r = solve(study, guess, start, t);
   const ValidityReport v = writeResults(study, t, r, start, o, out);
-  plotAndCommit(o, study.settings.which, out);
+  plotAndCommit(o, study.settings.which, r.converged, out);
   return exitStatus(r.converged, v.valid());
 }
 
@@ -763,7 +767,7 @@ std::string lastLine(const std::string& path) {
 int runStarts(const StudyOptions& o, const std::vector<std::string>& starts, int argc,
               char** argv) {
   Study study = setUp(o);  // checks the options before any child starts
-  StagedFolder out(o.out_dir);
+  StagedFolder out(o.out_dir, "lift-study");
   std::filesystem::create_directories(out.file("starts"));
   const std::string self = "/proc/self/exe";
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -898,7 +902,7 @@ int runStarts(const StudyOptions& o, const std::vector<std::string>& starts, int
       j.at("cost").get<double>(),        j.at("max_constraint_violation").get<double>(),
       j.at("kkt_residual").get<double>()};
   const ValidityReport v = writeResults(study, t, r, best, o, out, &outcomes);
-  plotAndCommit(o, study.settings.which, out);
+  plotAndCommit(o, study.settings.which, r.converged, out);
   return exitStatus(r.converged, v.valid());
 }
 
