@@ -20,6 +20,7 @@ VALIDITY = {
     "valid": bool, "lowest_box_point_above_floor_m": (int, float),
     "lowest_body_point_above_floor_m": (int, float), "joint_angles": dict,
     "passive_share_of_peak_torque": dict, "nodes_on_bounds": dict, "failures": dict,
+    "warnings": dict,
 }
 EXO = {
     "hip_motor_rotation_range_deg": (int, float), "lumbar_motor_rotation_range_deg": (int, float),

@@ -119,13 +119,13 @@ ValidityReport checkValidity(const LiftModel& lift, const LiftMuscles& muscles,
       if (a < peak.min_deg) peak.min_deg = a, t_min = s.t;
       if (a > peak.max_deg) peak.max_deg = a, t_max = s.t;
     }
-    if (peak.min_deg < peak.range_lower_deg) {
+    if (peak.min_deg < peak.range_lower_deg - limits.range_tolerance_deg) {
       peak.within = false;
       report.failures.push_back(
           name + " " + r.lower_name + " reaches " + number(std::fabs(peak.min_deg)) + " deg (" +
           at("beyond " + number(std::fabs(peak.range_lower_deg)), t_min) + ")");
     }
-    if (peak.max_deg > peak.range_upper_deg) {
+    if (peak.max_deg > peak.range_upper_deg + limits.range_tolerance_deg) {
       peak.within = false;
       report.failures.push_back(
           name + " " + r.upper_name + " reaches " + number(std::fabs(peak.max_deg)) + " deg (" +
@@ -151,7 +151,7 @@ ValidityReport checkValidity(const LiftModel& lift, const LiftMuscles& muscles,
     share.share = share.peak_torque != 0. ? passive_at_peak / share.peak_torque : 0.;
     if (std::fabs(share.peak_torque) >= limits.min_peak_torque &&
         share.share > limits.max_passive_share)
-      report.failures.push_back(share.joint + ": passive MTG torque carries " +
+      report.warnings.push_back(share.joint + ": passive MTG torque carries " +
                                 number(100. * share.share) + " % of its peak torque " +
                                 number(share.peak_torque) + " N m (" + at("", share.t).substr(1) +
                                 ")");
@@ -222,13 +222,17 @@ JsonObject ValidityReport::toJson() const {
         .add("upper", static_cast<double>(b.upper_nodes));
     on_bounds.add(b.name, o);
   }
+  JsonObject notes;
   for (size_t k = 0; k < failures.size(); ++k)
     reasons.add(std::to_string(k + 1), failures[k]);
+  for (size_t k = 0; k < warnings.size(); ++k)
+    notes.add(std::to_string(k + 1), warnings[k]);
   j.add("joint_angles", angles)
       .add("passive_share_of_peak_torque", passive_shares)
       .add("nodes_on_bounds", on_bounds)
       .add("node_count", static_cast<double>(node_count))
-      .add("failures", reasons);
+      .add("failures", reasons)
+      .add("warnings", notes);
   return j;
 }
 

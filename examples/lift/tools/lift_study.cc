@@ -680,8 +680,10 @@ ValidityReport writeResults(const Study& study, const ocp::ShootingTrajectory& t
   s.add("values_at", "trajectory.csv samples (" + std::to_string(kSamples) + " per interval)");
   writeTextFile(out.file("summary.json"), s.str() + "\n");
   writeRecordedLift(o.data_dir, out.file("recorded.csv"));
+  for (const std::string& note : validity.warnings)
+    std::cout << "Note: " << note << "\n";
   if (validity.valid()) {
-    std::cout << "Validity: all checks pass (floor, joint ranges, passive share, bounds)\n";
+    std::cout << "Validity: all checks pass (floor, joint ranges, bounds)\n";
   } else {
     std::cout << "Validity: this solution FAILS " << validity.failures.size()
               << " physical-validity check(s); do not use it as a prediction:\n";

@@ -69,14 +69,24 @@ struct ValidityReport {
   int node_count = 0;
   /// Human-readable reasons, one per failed check; empty when all pass.
   std::vector<std::string> failures;
+  /// Findings that do not make the solution invalid but that a reader should
+  /// see: a joint whose peak torque is carried mostly by passive MTG torque
+  /// (physiological at full flexion, e.g. the lumbar flexion-relaxation, but
+  /// also the signature of an optimum leaning on free passive torque).
+  std::vector<std::string> warnings;
   bool valid() const { return failures.empty(); }
   JsonObject toJson() const;
 };
 
 /// Thresholds of the checks (defaults in docs/lift-study.md).
 struct ValidityThresholds {
-  double floor_tolerance_m = 1e-3;  ///< points may dip this far below the floor between nodes
-  double max_passive_share = 0.9;   ///< a joint whose passive torque carries more fails
+  /// Points may dip this far below the floor between nodes, where the floor
+  /// rows do not hold (m; less than a shoe sole or the box base compresses).
+  double floor_tolerance_m = 5e-3;
+  /// Angles may pass a range by this much (degrees) between nodes, where the
+  /// OCP's bounds do not hold.
+  double range_tolerance_deg = 2.;
+  double max_passive_share = 0.9;   ///< a joint whose passive torque carries more is a warning
   double min_peak_torque = 20.;     ///< N m: passive shares of smaller peaks are not checked
   double bound_tolerance = 1e-4;    ///< a value this close to a bound (relative) is on it
   double max_nodes_on_bound = 0.5;  ///< share of the nodes a state or control may sit on a bound
