@@ -252,16 +252,19 @@ std::string failuresOf(const ValidityReport& r) {
   return all;
 }
 
-// The authors' optima pass every check but one: their human-only wrist reaches
-// 46 degrees of ulnar deviation, beyond the clinical 30 (+10) degrees (their
-// wrist bound is 60 degrees; the default formulation bounds it at 40).
-TEST(AuthorsSolution, PassesTheValidityChecksButTheHumanOnlyWrist) {
+// The authors' exo optimum passes every check. Their human-only one fails two:
+// its wrist reaches 46 degrees of ulnar deviation, beyond the clinical 30 (+10)
+// degrees (their wrist bound is 60 degrees; the default formulation bounds it
+// at 40), and during the lift the tilted box passes through the shank (their
+// clearance rows hold only for the box's bottom and top centres).
+TEST(AuthorsSolution, PassesTheValidityChecksButTheHumanOnlyWristAndShank) {
   for (Case which : {Case::HumanOnly, Case::WithExo}) {
     AuthorsNlp nlp(which);
     const ValidityReport r = validityOf(nlp, nlp.solution.trajectory);
     if (which == Case::HumanOnly) {
-      ASSERT_EQ(r.failures.size(), 1u) << failuresOf(r);
-      EXPECT_EQ(r.failures[0].rfind("wrist ulnar deviation reaches 46.2 deg", 0), 0u);
+      ASSERT_EQ(r.failures.size(), 2u) << failuresOf(r);
+      EXPECT_EQ(r.failures[0].rfind("the box overlaps the legs (the ankle-knee segment", 0), 0u);
+      EXPECT_EQ(r.failures[1].rfind("wrist ulnar deviation reaches 46.2 deg", 0), 0u);
     } else {
       EXPECT_TRUE(r.valid()) << caseName(which) << ": " << failuresOf(r);
     }

@@ -31,6 +31,29 @@ std::string number(double value, int digits = 3) {
   return s.str();
 }
 
+/// Whether the segments p1-p2 and q1-q2 of the sagittal plane (x, z) cross.
+bool segmentsCross(const Vector3d& p1, const Vector3d& p2, const Vector3d& q1, const Vector3d& q2) {
+  const auto side = [](const Vector3d& a, const Vector3d& b, const Vector3d& c) {
+    return (b.x() - a.x()) * (c.z() - a.z()) - (b.z() - a.z()) * (c.x() - a.x());
+  };
+  const double d1 = side(q1, q2, p1), d2 = side(q1, q2, p2), d3 = side(p1, p2, q1),
+               d4 = side(p1, p2, q2);
+  return d1 * d2 < 0. && d3 * d4 < 0.;
+}
+
+/// Whether the sagittal point p lies inside the convex polygon `corners` (in order).
+bool inside(const Vector3d& p, const std::vector<Vector3d>& corners) {
+  double sign = 0.;
+  for (size_t k = 0; k < corners.size(); ++k) {
+    const Vector3d& a = corners[k];
+    const Vector3d& b = corners[(k + 1) % corners.size()];
+    const double s = (b.x() - a.x()) * (p.z() - a.z()) - (b.z() - a.z()) * (p.x() - a.x());
+    if (sign == 0.) sign = s;
+    if (s * sign < 0.) return false;
+  }
+  return true;
+}
+
 /// Whether `value` sits on `bound` (relative to the bound's size, at least 1).
 bool onBound(double value, double bound, double tolerance) {
   return std::fabs(value - bound) <= tolerance * std::max(1., std::fabs(bound));
@@ -94,6 +117,38 @@ ValidityReport checkValidity(const LiftModel& lift, const LiftMuscles& muscles,
       }
     }
   }
+  // The box against the legs: a leg segment (foot, shank, thigh) crossing the
+  // box's outline, or a joint inside it, is a body through the box.
+  const std::vector<std::pair<std::string, std::string>> legs = {
+      {"heel", "toe"}, {"ankle", "knee"}, {"knee", "hip"}};
+  const auto at_point = [&](const std::string& name) {
+    return *std::find_if(points.begin(), points.end(),
+                         [&](const LiftModel::NamedPoint& p) { return p.name == name; });
+  };
+  for (const SolutionSample& s : samples) {
+    if (s.phase < 2) continue;  // the box rests in front of the feet before the lift
+    std::vector<Vector3d> box;
+    for (const char* corner : {"box1", "box2", "box3", "box4"}) {
+      const LiftModel::NamedPoint& p = at_point(corner);
+      box.push_back(CalcBodyToBaseCoordinates(model, s.q, p.body, p.point, box.empty()));
+    }
+    std::string hit;
+    for (const auto& leg : legs) {
+      const LiftModel::NamedPoint &a = at_point(leg.first), &b = at_point(leg.second);
+      const Vector3d pa = CalcBodyToBaseCoordinates(model, s.q, a.body, a.point, false);
+      const Vector3d pb = CalcBodyToBaseCoordinates(model, s.q, b.body, b.point, false);
+      bool crosses = inside(pa, box) || inside(pb, box);
+      for (size_t k = 0; k < box.size() && !crosses; ++k)
+        crosses = segmentsCross(pa, pb, box[k], box[(k + 1) % box.size()]);
+      if (crosses) hit = leg.first + "-" + leg.second;
+    }
+    if (!hit.empty()) {
+      report.box_leg_overlap_at = at("the " + hit + " segment", s.t);
+      break;
+    }
+  }
+  if (!report.box_leg_overlap_at.empty())
+    report.failures.push_back("the box overlaps the legs (" + report.box_leg_overlap_at + ")");
   if (report.lowest_box_point_m < -limits.floor_tolerance_m)
     report.failures.push_back("the box goes " + number(-report.lowest_box_point_m * 1000.) +
                               " mm below the floor (" + report.lowest_box_point_at + ")");
@@ -201,7 +256,8 @@ JsonObject ValidityReport::toJson() const {
       .add("lowest_box_point_above_floor_m", lowest_box_point_m)
       .add("lowest_box_point", lowest_box_point_at)
       .add("lowest_body_point_above_floor_m", lowest_body_point_m)
-      .add("lowest_body_point", lowest_body_point_at);
+      .add("lowest_body_point", lowest_body_point_at)
+      .add("box_leg_overlap", box_leg_overlap_at);
   JsonObject angles, passive_shares, on_bounds, reasons;
   for (const JointPeak& p : joints) {
     JsonObject o;

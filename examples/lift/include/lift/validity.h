@@ -51,6 +51,9 @@ struct ValidityReport {
   std::string lowest_box_point_at;  ///< "box1 at 2.31 s"
   double lowest_body_point_m = 0.;  ///< lowest human point (feet excluded) above the floor (m)
   std::string lowest_body_point_at;
+  /// Where a leg segment (foot, shank or thigh) first crosses the box's outline
+  /// in phase 3 ("the ankle-knee segment at 2.31 s"); empty when never.
+  std::string box_leg_overlap_at;
   struct JointPeak {
     std::string joint;
     double min_deg, max_deg;  ///< extreme angles over the samples (model sign, degrees)
