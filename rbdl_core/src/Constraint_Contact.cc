@@ -5,6 +5,7 @@
 
 #include "rbdl/Derivatives.h"
 #include "rbdl/rbdl_errors.h"
+#include "rbdl/tpl/Common.h"
 
 namespace RigidBodyDynamics {
 
@@ -79,6 +80,7 @@ void ContactConstraint::calcConstraintJacobianData(const Model& model, Data& dat
                                                    const VectorNd& Q, const VectorNd&,
                                                    MatrixNd& GSysOutput, ConstraintCache& cache,
                                                    bool updateKinematics) {
+  Internal::checkData("ContactConstraint::calcConstraintJacobianData", model, data);
   // One point Jacobian serves every normal of the point: row i = n_i^T J_p.
   cache.mat3NA.setZero();
   CalcPointJacobian<double>(model, data, Q, bodyIds[0], bodyFrames[0].r, cache.mat3NA,
@@ -91,6 +93,7 @@ void ContactConstraint::calcGammaData(const Model& model, Data& data, const doub
                                       const VectorNd& Q, const VectorNd& QDot, const MatrixNd&,
                                       VectorNd& gammaSysOutput, ConstraintCache& cache,
                                       bool updateKinematics) {
+  Internal::checkData("ContactConstraint::calcGammaData", model, data);
   // gamma = -n . (point acceleration at qdd = 0).
   const Vector3d a0 = CalcPointAcceleration<double>(model, data, Q, QDot, cache.vecNZeros,
                                                     bodyIds[0], bodyFrames[0].r, updateKinematics);
@@ -104,6 +107,7 @@ void ContactConstraint::calcDerivativesData(const Model& model, Data& data, cons
                                             const VectorNd& Q, const VectorNd& QDot,
                                             const VectorNd& QDDot, const VectorNd& lambda,
                                             ConstraintDerivatives& out, ConstraintCache& cache) {
+  Internal::checkData("ContactConstraint::calcDerivativesData", model, data);
   CalcPointAcceleration6DDerivatives(model, data, Q, QDot, QDDot, bodyIds[0], bodyFrames[0].r,
                                      cache.mat6NA, cache.mat6NB, cache.mat6NC, false);
   cache.mat3NA.setZero();
@@ -128,6 +132,7 @@ void ContactConstraint::calcDerivativesData(const Model& model, Data& data, cons
 void ContactConstraint::calcPositionErrorData(const Model& model, Data& data, const double,
                                               const VectorNd& Q, VectorNd& errSysOutput,
                                               ConstraintCache&, bool updateKinematics) {
+  Internal::checkData("ContactConstraint::calcPositionErrorData", model, data);
   const Vector3d p = CalcBodyToBaseCoordinates<double>(model, data, Q, bodyIds[0], bodyFrames[0].r,
                                                        updateKinematics);
   for (unsigned int i = 0; i < sizeOfConstraint; ++i)
@@ -138,6 +143,7 @@ void ContactConstraint::calcVelocityErrorData(const Model& model, Data& data, co
                                               const VectorNd& Q, const VectorNd& QDot,
                                               const MatrixNd&, VectorNd& derrSysOutput,
                                               ConstraintCache&, bool updateKinematics) {
+  Internal::checkData("ContactConstraint::calcVelocityErrorData", model, data);
   const Vector3d v = CalcPointVelocity<double>(model, data, Q, QDot, bodyIds[0], bodyFrames[0].r,
                                                updateKinematics);
   for (unsigned int i = 0; i < sizeOfConstraint; ++i)
@@ -151,6 +157,7 @@ void ContactConstraint::calcConstraintForcesData(
     std::vector<SpatialTransform>& constraintBodyFramesOutput,
     std::vector<SpatialVector>& constraintForcesOutput, ConstraintCache&,
     bool resolveAllInRootFrame, bool updateKinematics) {
+  Internal::checkData("ContactConstraint::calcConstraintForcesData", model, data);
   Vector3d f = Vector3d::Zero();
   for (unsigned int i = 0; i < sizeOfConstraint; ++i)
     f += T[i] * LagrangeMultipliersSys[rowInSystem + i];

@@ -8,6 +8,7 @@
 
 #include "rbdl/Derivatives.h"
 #include "rbdl/rbdl_errors.h"
+#include "rbdl/tpl/Common.h"
 
 namespace RigidBodyDynamics {
 
@@ -113,6 +114,7 @@ void LoopConstraint::calcConstraintJacobianData(const Model& model, Data& data, 
                                                 const VectorNd& Q, const VectorNd&,
                                                 MatrixNd& GSysOutput, ConstraintCache& cache,
                                                 bool updateKinematics) {
+  Internal::checkData("LoopConstraint::calcConstraintJacobianData", model, data);
   framesInBase(model, data, Q, updateKinematics, cache.stA, cache.stB);
   cache.mat6NA.setZero();
   cache.mat6NB.setZero();
@@ -127,6 +129,7 @@ void LoopConstraint::calcConstraintJacobianData(const Model& model, Data& data, 
 void LoopConstraint::calcGammaData(const Model& model, Data& data, const double, const VectorNd& Q,
                                    const VectorNd& QDot, const MatrixNd&, VectorNd& gammaSysOutput,
                                    ConstraintCache& cache, bool updateKinematics) {
+  Internal::checkData("LoopConstraint::calcGammaData", model, data);
   if (updateKinematics) UpdateKinematicsCustom<double>(model, data, &Q, &QDot, &cache.vecNZeros);
   framesInBase(model, data, Q, false, cache.stA, cache.stB);
   const SpatialVector vel_p =
@@ -157,6 +160,7 @@ void LoopConstraint::calcDerivativesData(const Model& model, Data& data, const d
                                          const VectorNd& Q, const VectorNd& QDot,
                                          const VectorNd& QDDot, const VectorNd& lambda,
                                          ConstraintDerivatives& out, ConstraintCache& cache) {
+  Internal::checkData("LoopConstraint::calcDerivativesData", model, data);
   const Eigen::Index n = model.qdot_size;
   framesInBase(model, data, Q, false, cache.stA, cache.stB);
   MatrixNd dVp, dAp, dAp_rate, dVs, dAs, dAs_rate;
@@ -223,6 +227,7 @@ void LoopConstraint::calcDerivativesData(const Model& model, Data& data, const d
 void LoopConstraint::calcPositionErrorData(const Model& model, Data& data, const double,
                                            const VectorNd& Q, VectorNd& errSysOutput,
                                            ConstraintCache& cache, bool updateKinematics) {
+  Internal::checkData("LoopConstraint::calcPositionErrorData", model, data);
   framesInBase(model, data, Q, updateKinematics, cache.stA, cache.stB);
   // Orientation of S relative to P (P coordinates) and its small-rotation vector.
   const Matrix3d R = cache.stA.E.transpose() * cache.stB.E;
@@ -250,6 +255,7 @@ void LoopConstraint::calcConstraintForcesData(
     std::vector<SpatialTransform>& constraintBodyFramesOutput,
     std::vector<SpatialVector>& constraintForcesOutput, ConstraintCache& cache,
     bool resolveAllInRootFrame, bool updateKinematics) {
+  Internal::checkData("LoopConstraint::calcConstraintForcesData", model, data);
   framesInBase(model, data, Q, updateKinematics, cache.stA, cache.stB);
   // The wrench on S (base orientation); P receives its opposite.
   SpatialVector F = SpatialVector::Zero();

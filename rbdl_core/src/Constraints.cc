@@ -301,6 +301,14 @@ class SingularConstraintSystem : public Errors::RBDLInvalidParameterError {
 };
 
 /// A set must be bound, and bound to a model of this size.
+void checkBound(const char* function, const Model& model, const ConstraintSet& CS);
+
+/// checkBound, and a Data made for the model.
+void checkBound(const char* function, const Model& model, Data& data, const ConstraintSet& CS) {
+  Internal::checkData(function, model, data);
+  checkBound(function, model, CS);
+}
+
 void checkBound(const char* function, const Model& model, const ConstraintSet& CS) {
   if (!CS.bound)
     throw Errors::RBDLInvalidParameterError(std::string(function) +
@@ -414,7 +422,7 @@ void prepareOutput(VectorNd& out, unsigned int n) {
 void CalcConstraintsPositionError(const Model& model, Data& data, const VectorNd& Q,
                                   ConstraintSet& CS, VectorNd& errOutput, bool update_kinematics) {
   const char* fn = "CalcConstraintsPositionError";
-  checkBound(fn, model, CS);
+  checkBound(fn, model, data, CS);
   checkStateArguments(fn, model, Q, nullptr, nullptr);
   prepareOutput(errOutput, static_cast<unsigned int>(CS.size()));
   if (update_kinematics) UpdateKinematicsCustom<double>(model, data, &Q, nullptr, nullptr);
@@ -425,7 +433,7 @@ void CalcConstraintsPositionError(const Model& model, Data& data, const VectorNd
 void CalcConstraintsJacobian(const Model& model, Data& data, const VectorNd& Q, ConstraintSet& CS,
                              MatrixNd& GOutput, bool update_kinematics) {
   const char* fn = "CalcConstraintsJacobian";
-  checkBound(fn, model, CS);
+  checkBound(fn, model, data, CS);
   checkStateArguments(fn, model, Q, nullptr, nullptr);
   if (GOutput.rows() != static_cast<Eigen::Index>(CS.size()) || GOutput.cols() != model.qdot_size)
     GOutput = MatrixNd::Zero(CS.size(), model.qdot_size);
@@ -439,7 +447,7 @@ void CalcConstraintsVelocityError(const Model& model, Data& data, const VectorNd
                                   const VectorNd& QDot, ConstraintSet& CS, VectorNd& errOutput,
                                   bool update_kinematics) {
   const char* fn = "CalcConstraintsVelocityError";
-  checkBound(fn, model, CS);
+  checkBound(fn, model, data, CS);
   checkStateArguments(fn, model, Q, &QDot, nullptr);
   prepareOutput(errOutput, static_cast<unsigned int>(CS.size()));
   if (update_kinematics) UpdateKinematicsCustom<double>(model, data, &Q, &QDot, nullptr);
@@ -453,7 +461,7 @@ void CalcConstraintsDerivatives(const Model& model, Data& data, const VectorNd& 
                                 ConstraintSet& CS, ConstraintDerivatives& out,
                                 bool update_kinematics) {
   const char* fn = "CalcConstraintsDerivatives";
-  checkBound(fn, model, CS);
+  checkBound(fn, model, data, CS);
   checkStateArguments(fn, model, Q, &QDot, nullptr);
   Internal::checkQDot(fn, model, QDDot, "QDDot");
   const Eigen::Index m = static_cast<Eigen::Index>(CS.size()), n = model.qdot_size;
@@ -497,7 +505,7 @@ void CalcConstrainedSystemVariables(const Model& model, Data& data, const Vector
                                     bool update_kinematics,
                                     const std::vector<SpatialVector>* f_ext) {
   const char* fn = "CalcConstrainedSystemVariables";
-  checkBound(fn, model, CS);
+  checkBound(fn, model, data, CS);
   checkStateArguments(fn, model, Q, &QDot, &Tau);
   // C and H need the kinematics of (Q, QDot) in any case; update_kinematics
   // is accepted for RBDL compatibility.
@@ -688,7 +696,7 @@ void ForwardDynamicsContactsKokkevis(const Model& model, Data& data, const Vecto
                                      const VectorNd& QDot, const VectorNd& Tau, ConstraintSet& CS,
                                      VectorNd& QDDotOutput) {
   const char* fn = "ForwardDynamicsContactsKokkevis";
-  checkBound(fn, model, CS);
+  checkBound(fn, model, data, CS);
   checkStateArguments(fn, model, Q, &QDot, &Tau);
   if (CS.constraints.size() != CS.contactConstraints.size())
     throw Errors::RBDLInvalidParameterError(

@@ -263,9 +263,10 @@ void multiplyByNegatedInverse(const MatrixNd& H_inverse, const MatrixNd& D, Matr
   }
 }
 
-void checkInputs(const char* fn, const Model& model, const VectorNd& Q, const VectorNd& QDot,
-                 const VectorNd& third, const char* third_name,
+void checkInputs(const char* fn, const Model& model, Data& data, const VectorNd& Q,
+                 const VectorNd& QDot, const VectorNd& third, const char* third_name,
                  const std::vector<SpatialVector>* f_ext) {
+  Internal::checkData(fn, model, data);
   Internal::checkQ(fn, model, Q);
   Internal::checkQDot(fn, model, QDot, "QDot");
   Internal::checkQDot(fn, model, third, third_name);
@@ -301,7 +302,7 @@ void checkedInverseDynamicsDerivatives(const Model& model, Data& data, const Vec
                                        const VectorNd& QDot, const VectorNd& QDDot,
                                        MatrixNd& dtau_dq, MatrixNd& dtau_dqdot,
                                        const std::vector<SpatialVector>* f_ext) {
-  checkInputs("InverseDynamicsDerivatives", model, Q, QDot, QDDot, "QDDot", f_ext);
+  checkInputs("InverseDynamicsDerivatives", model, data, Q, QDot, QDDot, "QDDot", f_ext);
   inverseDynamicsDerivatives(model, data, Q, QDot, QDDot, dtau_dq, dtau_dqdot, f_ext, false);
 }
 
@@ -310,7 +311,7 @@ void checkedForwardDynamicsDerivatives(const Model& model, Data& data, const Vec
                                        MatrixNd& dqddot_dq, MatrixNd& dqddot_dqdot,
                                        MatrixNd& dqddot_dtau,
                                        const std::vector<SpatialVector>* f_ext) {
-  checkInputs("ForwardDynamicsDerivatives", model, Q, QDot, Tau, "Tau", f_ext);
+  checkInputs("ForwardDynamicsDerivatives", model, data, Q, QDot, Tau, "Tau", f_ext);
   const Eigen::Index n = model.qdot_size;
   if (QDDot.size() != n) QDDot.resize(n);
   resizeIfNeeded(dqddot_dtau, n);
@@ -379,7 +380,7 @@ void pointAccelerationDerivatives(const char* fn, const Model& model, Data& data
                                   const VectorNd& QDot, const VectorNd& QDDot, unsigned int body_id,
                                   const Vector3d& point_position, MatrixNd& dv_dq, MatrixNd& da_dq,
                                   MatrixNd& da_dqdot, bool update_kinematics) {
-  checkInputs(fn, model, Q, QDot, QDDot, "QDDot", nullptr);
+  checkInputs(fn, model, data, Q, QDot, QDDot, "QDDot", nullptr);
   Internal::checkBodyId(fn, model, body_id);
   const Eigen::Index n = model.qdot_size;
   for (MatrixNd* m : {&dv_dq, &da_dq, &da_dqdot}) {
@@ -459,6 +460,7 @@ void CalcPointJacobian6DTransposeDerivative(const Model& model, Data& data, cons
                                             const SpatialVector& W, const MatrixNd* dW_dq,
                                             MatrixNd& dtau_dq, bool update_kinematics) {
   const char* fn = "CalcPointJacobian6DTransposeDerivative";
+  Internal::checkData(fn, model, data);
   Internal::checkQ(fn, model, Q);
   Internal::checkBodyId(fn, model, body_id);
   checkSupportedJoints(fn, model);

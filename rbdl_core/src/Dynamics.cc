@@ -40,6 +40,7 @@ void ForwardDynamicsLagrangian(const Model& model, Data& data, const VectorNd& Q
                                const VectorNd& QDot, const VectorNd& Tau, VectorNd& QDDot,
                                LinearSolver linear_solver, const std::vector<SpatialVector>* f_ext,
                                MatrixNd* H, VectorNd* C) {
+  Internal::checkData("ForwardDynamicsLagrangian", model, data);
   MatrixNd H_local;
   VectorNd C_local;
   MatrixNd& Hm = H ? *H : H_local;

@@ -2,6 +2,7 @@
 #include "rbdl/Model.h"
 
 #include <algorithm>
+#include <atomic>
 #include <sstream>
 
 #include "rbdl/rbdl_errors.h"
@@ -54,6 +55,12 @@ void checkTransform(const SpatialTransform& X, const std::string& name) {
                                             describeBody(name) + " is not orthonormal");
 }
 
+/// A structure revision no model has had before (see Model::structure_revision).
+std::uint64_t newStructureRevision() {
+  static std::atomic<std::uint64_t> last_revision{0};
+  return ++last_revision;
+}
+
 }  // namespace
 
 Model::Model() {
@@ -66,6 +73,7 @@ Model::Model() {
   previously_added_body_id = 0;
   gravity = Vector3d(0., -9.81, 0.);
   mJoints.push_back(Joint());
+  mJointUpdateOrder.push_back(0);
   joint_rotation_axis.push_back(Internal::unitRotationAxis(mJoints[0]));
   X_T.push_back(SpatialTransform());
   mFixedJointCount = 0;
@@ -74,6 +82,7 @@ Model::Model() {
   fixed_body_discriminator = std::numeric_limits<unsigned int>::max() / 2;
   mBodies.push_back(Body());
   mBodyNameMap["ROOT"] = 0;
+  structure_revision = newStructureRevision();
   internalData().resize(*this);
 }
 
@@ -157,26 +166,35 @@ unsigned int Model::AddBody(const unsigned int parent_id, const SpatialTransform
   dof_count += dofs;
   qdot_size += dofs;
 
-  // The w components of all quaternions sit at the end of q, in joint order.
+  // The w components of all quaternions sit at the end of q, in joint order:
+  // the new DoFs move those of the earlier spherical joints back by `dofs`.
+  // Only the spherical joints are visited, so that adding a body costs O(1)
+  // in the size of the model.
+  if (dofs > 0)
+    for (unsigned int i : spherical_joint_ids)
+      multdof3_w_index[i] += dofs;
   multdof3_w_index.push_back(0);
-  unsigned int spherical_count = 0;
-  for (unsigned int i = 1; i < mJoints.size(); ++i)
-    if (mJoints[i].mJointType == JointTypeSpherical)
-      multdof3_w_index[i] = dof_count + spherical_count++;
-  q_size = dof_count + spherical_count;
+  const unsigned int spherical_count = static_cast<unsigned int>(spherical_joint_ids.size());
+  if (new_joint.mJointType == JointTypeSpherical) {
+    multdof3_w_index[body_id] = dof_count + spherical_count;
+    spherical_joint_ids.push_back(body_id);
+  }
+  q_size = dof_count + static_cast<unsigned int>(spherical_joint_ids.size());
 
-  // Joint indices grouped by type, groups in order of first appearance.
-  std::vector<JointType> types;
-  for (unsigned int i = 0; i < mJoints.size(); ++i)
-    if (std::find(types.begin(), types.end(), mJoints[i].mJointType) == types.end())
-      types.push_back(mJoints[i].mJointType);
-  mJointUpdateOrder.clear();
-  for (JointType type : types)
-    for (unsigned int i = 0; i < mJoints.size(); ++i)
-      if (mJoints[i].mJointType == type) mJointUpdateOrder.push_back(i);
+  // Joint indices grouped by type, groups in order of first appearance: the
+  // new joint goes after the last joint of its type (in O(1) when that is the
+  // last entry, as in chains and in models read from URDF).
+  auto same_type = std::find_if(
+      mJointUpdateOrder.rbegin(), mJointUpdateOrder.rend(),
+      [this, &new_joint](unsigned int i) { return mJoints[i].mJointType == new_joint.mJointType; });
+  if (same_type == mJointUpdateOrder.rend())
+    mJointUpdateOrder.push_back(body_id);
+  else
+    mJointUpdateOrder.insert(same_type.base(), body_id);
 
   previously_added_body_id = body_id;
-  internalData().resize(*this);
+  structure_revision = newStructureRevision();
+  internalData().appendBody(*this);
   return body_id;
 }
 
@@ -207,7 +225,8 @@ unsigned int Model::AddBodyFixedJoint(const unsigned int parent_id,
   if (!body_name.empty()) mBodyNameMap[body_name] = fbody_id;
   ++mFixedJointCount;
   previously_added_body_id = fbody_id;
-  internalData().resize(*this);
+  structure_revision = newStructureRevision();
+  Ic[fbody.mMovableParent] = I[fbody.mMovableParent];
   return fbody_id;
 }
 

@@ -63,6 +63,21 @@ void throwCustomJointNeedsModelData(const Model& model, unsigned int i) {
       "evaluated with the RBDL-style functions on the Model's own state");
 }
 
+void throwDataMismatch(const char* function, const Model& model, std::uint64_t data_revision,
+                       std::size_t data_bodies) {
+  std::ostringstream msg;
+  msg << function << ": expected a Data made for this model (" << model.mBodies.size()
+      << " bodies, " << model.qdot_size << " DoF), got ";
+  if (data_revision == 0)
+    msg << "a Data that was never sized (default-constructed)";
+  else if (data_bodies != model.mBodies.size())
+    msg << "a Data sized for " << data_bodies << " bodies";
+  else
+    msg << "a Data made for another model or for this model before it changed";
+  msg << "; construct it as Data(model), or call data.resize(model) after the model changes";
+  throw Errors::RBDLDataMismatchError(msg.str());
+}
+
 void throwSizeMismatch(const char* function, const char* argument, long actual_rows,
                        long actual_cols, long expected_rows, long expected_cols,
                        const char* expected_what) {

@@ -2,6 +2,8 @@
 // message that names the argument and the expected and actual values.
 #include <rbdl/tpl/Common.h>
 
+#include <functional>
+
 #include "test_helpers.h"
 
 using namespace sinew_test;
@@ -224,6 +226,187 @@ TEST(BadModel, KinematicsLevelsNeedTheirPredecessors) {
   EXPECT_ERROR(SparseFactorizeLTL(model, L), Errors::RBDLSizeMismatchError, "SparseFactorizeLTL");
   EXPECT_ERROR(SparseMultiplyHx(model, L), Errors::RBDLMissingImplementationError,
                "SparseMultiplyHx");
+}
+
+// ---- A Data must belong to the model it is used with (issue 28, item 1).
+
+/// A chain of n revolute bodies, each 1 m below its parent.
+Model revoluteChain(unsigned int n) {
+  Model model;
+  const Body body(1., Vector3d(0., -0.5, 0.), Vector3d(0.1, 0.01, 0.1));
+  for (unsigned int i = 0; i < n; ++i)
+    model.AppendBody(Xtrans(Vector3d(0., i == 0 ? 0. : -1., 0.)), Joint(JointTypeRevoluteZ), body,
+                     "link" + std::to_string(i + 1));
+  return model;
+}
+
+/// Every Data-form entry point, called with `data` on `model` (a chain of
+/// at least two bodies); each must raise RBDLDataMismatchError naming itself.
+void expectEveryEntryPointRejects(const Model& model, Data& data, const std::string& detail) {
+  const unsigned int n = model.qdot_size;
+  const VectorNd q = VectorNd::Constant(n, 0.1), v = VectorNd::Constant(n, 0.2);
+  VectorNd out(n);
+  MatrixNd H = MatrixNd::Zero(n, n), G3(3, n), G6(6, n), A(n, n), B(n, n), C(n, n);
+  const Vector3d p(0.1, 0.2, 0.3);
+  const unsigned int body = 2;
+  ConstraintSet cs;
+  cs.AddContactConstraint(body, p, Vector3d(0., 1., 0.));
+  cs.Bind(model);
+  ConstraintDerivatives derivatives;
+  const VectorNd lambda = VectorNd::Zero(1);
+  std::vector<unsigned int> bodies;
+  std::vector<SpatialTransform> frames;
+  std::vector<SpatialVector> forces;
+  MatrixNd Gc(1, n);
+  VectorNd err(1);
+  ContactConstraint& contact = *cs.contactConstraints[0];
+  const std::vector<std::pair<std::string, std::function<void()> > > calls = {
+      {"UpdateKinematicsCustom", [&] { UpdateKinematics(model, data, q, v, v); }},
+      {"UpdateKinematicsCustom", [&] { UpdateKinematicsCustom<double>(model, data, &q, 0, 0); }},
+      {"UpdateKinematicsFromBody",
+       [&] { UpdateKinematicsFromBody<double>(model, data, 1, &q, 0, 0); }},
+      {"CalcBodyToBaseCoordinates",
+       [&] { CalcBodyToBaseCoordinates(model, data, q, body, p, false); }},
+      {"CalcBaseToBodyCoordinates",
+       [&] { CalcBaseToBodyCoordinates(model, data, q, body, p, false); }},
+      {"CalcBodyWorldOrientation", [&] { CalcBodyWorldOrientation(model, data, q, body, false); }},
+      {"CalcPointJacobian", [&] { CalcPointJacobian(model, data, q, body, p, G3, false); }},
+      {"CalcPointJacobian6D", [&] { CalcPointJacobian6D(model, data, q, body, p, G6, false); }},
+      {"CalcBodySpatialJacobian",
+       [&] { CalcBodySpatialJacobian(model, data, q, body, G6, false); }},
+      {"CalcPointVelocity6D", [&] { CalcPointVelocity(model, data, q, v, body, p, false); }},
+      {"CalcPointAcceleration6D",
+       [&] { CalcPointAcceleration(model, data, q, v, v, body, p, false); }},
+      {"InverseDynamics", [&] { InverseDynamics(model, data, q, v, v, out); }},
+      {"NonlinearEffects", [&] { NonlinearEffects(model, data, q, v, out); }},
+      {"CompositeRigidBodyAlgorithm", [&] { CompositeRigidBodyAlgorithm(model, data, q, H); }},
+      {"ForwardDynamics", [&] { ForwardDynamics(model, data, q, v, v, out); }},
+      {"CalcMInvTimesTau", [&] { CalcMInvTimesTau(model, data, q, v, out); }},
+      {"ForwardDynamicsLagrangian",
+       [&] {
+         ForwardDynamicsLagrangian(model, data, q, v, v, out, Math::LinearSolverPartialPivLU,
+                                   nullptr, nullptr, nullptr);
+       }},
+      {"jcalc", [&] { jcalc(model, data, body, q, v); }},
+      {"jcalc_X_lambda_S", [&] { jcalc_X_lambda_S(model, data, body, q); }},
+      {"InverseDynamicsDerivatives",
+       [&] { InverseDynamicsDerivatives(model, data, q, v, v, A, B); }},
+      {"ForwardDynamicsDerivatives",
+       [&] { ForwardDynamicsDerivatives(model, data, q, v, v, out, A, B, C); }},
+      {"CalcPointAccelerationDerivatives",
+       [&] { CalcPointAccelerationDerivatives(model, data, q, v, v, body, p, A, B, C); }},
+      {"CalcPointAcceleration6DDerivatives",
+       [&] { CalcPointAcceleration6DDerivatives(model, data, q, v, v, body, p, A, B, C); }},
+      {"CalcPointJacobian6DTransposeDerivative",
+       [&] {
+         CalcPointJacobian6DTransposeDerivative(model, data, q, body, p, SpatialVector::Ones(),
+                                                nullptr, A);
+       }},
+      {"CalcConstraintsPositionError",
+       [&] { CalcConstraintsPositionError(model, data, q, cs, err); }},
+      {"CalcConstraintsJacobian", [&] { CalcConstraintsJacobian(model, data, q, cs, Gc); }},
+      {"CalcConstraintsVelocityError",
+       [&] { CalcConstraintsVelocityError(model, data, q, v, cs, err); }},
+      {"CalcConstrainedSystemVariables",
+       [&] { CalcConstrainedSystemVariables(model, data, q, v, v, cs); }},
+      {"CalcConstrainedSystemVariables",
+       [&] { ForwardDynamicsConstraintsDirect(model, data, q, v, v, cs, out); }},
+      {"CalcConstrainedSystemVariables",
+       [&] { ForwardDynamicsConstraintsRangeSpaceSparse(model, data, q, v, v, cs, out); }},
+      {"CalcConstrainedSystemVariables",
+       [&] { ForwardDynamicsConstraintsNullSpace(model, data, q, v, v, cs, out); }},
+      {"ForwardDynamicsContactsKokkevis",
+       [&] { ForwardDynamicsContactsKokkevis(model, data, q, v, v, cs, out); }},
+      {"CalcConstraintsDerivatives",
+       [&] { CalcConstraintsDerivatives(model, data, q, v, v, lambda, cs, derivatives); }},
+      {"ContactConstraint::calcConstraintJacobianData",
+       [&] { contact.calcConstraintJacobianData(model, data, 0., q, v, Gc, cs.cache, false); }},
+      {"ContactConstraint::calcGammaData",
+       [&] { contact.calcGammaData(model, data, 0., q, v, Gc, err, cs.cache, false); }},
+      {"ContactConstraint::calcPositionErrorData",
+       [&] { contact.calcPositionErrorData(model, data, 0., q, err, cs.cache, false); }},
+      {"ContactConstraint::calcVelocityErrorData",
+       [&] { contact.calcVelocityErrorData(model, data, 0., q, v, Gc, err, cs.cache, false); }},
+      {"ContactConstraint::calcConstraintForcesData",
+       [&] {
+         contact.calcConstraintForcesData(model, data, 0., q, v, Gc, lambda, bodies, frames, forces,
+                                          cs.cache, false, false);
+       }},
+  };
+  for (const auto& call : calls)
+    EXPECT_ERROR(call.second(), Errors::RBDLDataMismatchError, call.first + ": expected a Data",
+                 detail);
+}
+
+TEST(DataOfAnotherModel, DataOfASmallerModelIsRejectedEverywhere) {
+  const Model chain3 = revoluteChain(3), chain10 = revoluteChain(10);
+  Data data(chain3);
+  expectEveryEntryPointRejects(chain10, data, "a Data sized for 4 bodies");
+}
+
+TEST(DataOfAnotherModel, DataOfALargerModelIsRejectedEverywhere) {
+  const Model chain3 = revoluteChain(3), chain10 = revoluteChain(10);
+  Data data(chain10);
+  expectEveryEntryPointRejects(chain3, data, "a Data sized for 11 bodies");
+}
+
+TEST(DataOfAnotherModel, DefaultConstructedDataIsRejectedEverywhere) {
+  const Model chain = revoluteChain(3);
+  Data data;
+  expectEveryEntryPointRejects(chain, data, "never sized (default-constructed)");
+}
+
+TEST(DataOfAnotherModel, DataMadeBeforeAddBodyIsRejectedEverywhere) {
+  Model chain = revoluteChain(3);
+  Data data(chain);
+  chain.AppendBody(Xtrans(Vector3d(0., -1., 0.)), Joint(JointTypeRevoluteZ),
+                   Body(1., Vector3d(0., -0.5, 0.), Vector3d(0.1, 0.01, 0.1)), "link4");
+  expectEveryEntryPointRejects(chain, data, "a Data sized for 4 bodies");
+  // A fixed body changes no size, but the model changed: the Data is refused too.
+  Data grown(chain);
+  chain.AddBody(4, Xtrans(Vector3d(0., -1., 0.)), Joint(JointTypeFixed), Body(), "tip");
+  expectEveryEntryPointRejects(chain, grown, "for this model before it changed");
+  grown.resize(chain);
+  VectorNd q = VectorNd::Zero(4), out(4);
+  EXPECT_NO_THROW(ForwardDynamics(chain, grown, q, q, q, out));
+}
+
+TEST(DataOfAnotherModel, DataOfAStructurallyEqualModelBuiltSeparatelyIsRejected) {
+  const Model first = revoluteChain(3), second = revoluteChain(3);
+  Data data(first);
+  expectEveryEntryPointRejects(second, data, "for another model");
+}
+
+TEST(DataOfAnotherModel, DataServesACopyOfItsModel) {
+  const Model original = revoluteChain(3);
+  Data data(original);
+  const Model copy = original;
+  const VectorNd q = VectorNd::Constant(3, 0.3);
+  VectorNd from_original(3), from_copy(3);
+  ForwardDynamics(original, data, q, q, q, from_original);
+  ForwardDynamics(copy, data, q, q, q, from_copy);
+  EXPECT_EQ(from_original, from_copy);
+}
+
+TEST(DataOfAnotherModel, ModelsOwnStateFollowsAddBody) {
+  // RBDL-style calls on the Model keep working while the model grows, and its
+  // per-body members can be read right after AddBody, as in RBDL.
+  Model model;
+  for (unsigned int n = 1; n <= 4; ++n) {
+    const unsigned int id =
+        model.AppendBody(Xtrans(Vector3d(0., n == 1 ? 0. : -1., 0.)), Joint(JointTypeRevoluteZ),
+                         Body(1., Vector3d(0., -0.5, 0.), Vector3d(1, 1, 1)));
+    ASSERT_EQ(model.X_base.size(), model.mBodies.size());
+    EXPECT_EQ(model.S[id], SpatialVector(0., 0., 1., 0., 0., 0.));
+    const VectorNd q = VectorNd::Constant(n, 0.1);
+    VectorNd qdd(n);
+    ForwardDynamics(model, q, q, q, qdd);
+    EXPECT_TRUE(qdd.allFinite());
+    Data data(model);
+    VectorNd qdd_data(n);
+    ForwardDynamics(model, data, q, q, q, qdd_data);
+    EXPECT_EQ(qdd, qdd_data);
+  }
 }
 
 }  // namespace

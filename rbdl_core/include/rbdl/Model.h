@@ -12,6 +12,7 @@
 #define RBDL_MODEL_H
 
 #include <climits>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <string>
@@ -45,6 +46,17 @@ struct DataTpl {
   /// multdof3_S of the built-in joints and the composite inertias Ic to I.
   /// Call it again after the model gains bodies.
   void resize(const Model& model);
+  /// Appends the entries of the model's last movable body to the per-body
+  /// members (amortised O(1), so that building a model stays linear); the
+  /// DoF-sized members and model_revision are left for resize(). Used by
+  /// Model::AddBody on the Model's own Data.
+  void appendBody(const Model& model);
+
+  /// Sinew addition: Model::structure_revision of the model this Data was
+  /// sized for by resize() (0: never sized, e.g. default-constructed). Every
+  /// Data-form function compares it with the model's in O(1) and refuses a
+  /// Data of another model, or of the same model before it gained bodies.
+  std::uint64_t model_revision = 0;
 
   /// Spatial velocity of each body (body coordinates).
   std::vector<SpatialVector> v, a;
@@ -168,6 +180,12 @@ struct RBDL_DLLAPI Model : public DataTpl<double> {
   /// Id returned by the last AddBody (the parent used by AppendBody).
   unsigned int previously_added_body_id;
 
+  /// Sinew addition: identifies the model's structure (bodies, joints,
+  /// sizes). A new Model, and every AddBody, draws a value never used before
+  /// (process-wide); a copy keeps it, being structurally identical, so a
+  /// Data made for the original also serves the copy (see DataTpl::model_revision).
+  std::uint64_t structure_revision;
+
   /// Gravity (m/s^2, base coordinates); default (0, -9.81, 0).
   Math::Vector3d gravity;
 
@@ -277,6 +295,9 @@ struct RBDL_DLLAPI Model : public DataTpl<double> {
   const Data& internalData() const { return *this; }
 
  private:
+  /// Ids of the bodies with a spherical joint, in the order of their w entries in q.
+  std::vector<unsigned int> spherical_joint_ids;
+
   unsigned int AddBodyFixedJoint(const unsigned int parent_id,
                                  const Math::SpatialTransform& joint_frame, const Joint& joint,
                                  const Body& body, std::string body_name);

@@ -32,6 +32,16 @@ class RBDL_DLLAPI RBDLInvalidParameterError : public RBDLError {
   explicit RBDLInvalidParameterError(std::string text) : RBDLError(std::move(text)) {}
 };
 
+/// Sinew addition: a Data (or another per-model state) was not made for the
+/// model it is used with: default-constructed, made for another model, or
+/// made before the model gained bodies. Being an invalid parameter, it is
+/// caught as an RBDLInvalidParameterError too.
+class RBDL_DLLAPI RBDLDataMismatchError : public RBDLInvalidParameterError {
+ public:
+  /// An error with the message text.
+  explicit RBDLDataMismatchError(std::string text) : RBDLInvalidParameterError(std::move(text)) {}
+};
+
 /// A vector or matrix argument has the wrong dimensions.
 class RBDL_DLLAPI RBDLSizeMismatchError : public RBDLError {
  public:

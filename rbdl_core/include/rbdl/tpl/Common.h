@@ -59,6 +59,27 @@ inline bool isModelOwnData(const Model& model, const DataTpl<T>& data) {
   }
 }
 
+[[noreturn]] RBDL_DLLAPI void throwDataMismatch(const char* function, const Model& model,
+                                                std::uint64_t data_revision,
+                                                std::size_t data_bodies);
+
+/// Checks in O(1) that `data` was sized for `model` as it is now (see
+/// DataTpl::model_revision). The Model's own Data, which AddBody leaves to be
+/// sized on first use, is sized here; any other Data that does not match
+/// raises RBDLDataMismatchError.
+template <typename T>
+inline void checkData(const char* function, const Model& model, DataTpl<T>& data) {
+  if (data.model_revision == model.structure_revision && data.v.size() == model.mBodies.size())
+    return;
+  if constexpr (std::is_same<T, double>::value) {
+    if (isModelOwnData(model, data)) {
+      data.resize(model);
+      return;
+    }
+  }
+  throwDataMismatch(function, model, data.model_revision, data.v.size());
+}
+
 /// Q "plus" a joint-velocity step delta (size qdot_size): coordinates add,
 /// spherical joints turn by the body-frame rotation vector (q <- q exp(delta)).
 RBDL_DLLAPI Math::VectorNd integrateJointStep(const Model& model, const Math::VectorNd& Q,

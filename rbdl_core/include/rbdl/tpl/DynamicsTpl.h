@@ -197,6 +197,7 @@ void inverseDynamics(const Model& model, DataTpl<T>& data, const Math::VectorNTp
                      Math::VectorNTpl<T>& Tau,
                      const std::vector<Math::SpatialVectorTpl<T> >* f_ext) {
   const char* fn = "InverseDynamics";
+  Internal::checkData(fn, model, data);
   Internal::checkQ(fn, model, Q);
   Internal::checkQDot(fn, model, QDot, "QDot");
   Internal::checkQDot(fn, model, QDDot, "QDDot");
@@ -212,6 +213,7 @@ void nonlinearEffects(const Model& model, DataTpl<T>& data, const Math::VectorNT
                       const Math::VectorNTpl<T>& QDot, Math::VectorNTpl<T>& Tau,
                       const std::vector<Math::SpatialVectorTpl<T> >* f_ext) {
   const char* fn = "NonlinearEffects";
+  Internal::checkData(fn, model, data);
   Internal::checkQ(fn, model, Q);
   Internal::checkQDot(fn, model, QDot, "QDot");
   Internal::checkVectorSize(fn, "Tau", Tau, model.qdot_size, "model.qdot_size");
@@ -276,6 +278,7 @@ template <typename T>
 void compositeRigidBodyAlgorithm(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                                  Math::MatrixNTpl<T>& H, bool update_kinematics) {
   const char* fn = "CompositeRigidBodyAlgorithm";
+  Internal::checkData(fn, model, data);
   Internal::checkMatrixSize(fn, "H", H, model.qdot_size, model.qdot_size,
                             "model.qdot_size x model.qdot_size");
   if (update_kinematics) Internal::checkQ(fn, model, Q);
@@ -285,7 +288,7 @@ void compositeRigidBodyAlgorithm(const Model& model, DataTpl<T>& data, const Mat
   // needs one transform per body and H_ji = S_j . (Ic_i S_i) are independent
   // dot products instead of a chain of transforms up the tree.
   for (unsigned int i = 1; i < n; ++i) {
-    if (update_kinematics) jcalc_X_lambda_S(model, data, i, Q);
+    if (update_kinematics) jcalcImpl<T>(model, data, i, Q, nullptr);
     Internal::updateBaseTransform(model, data, i);
     data.Ic_base[i] = data.X_base[i].applyTranspose(Internal::castScalar<T>(model.I[i]));
     Internal::writeBaseMotionSubspace(model, data, i);
@@ -339,6 +342,7 @@ void forwardDynamics(const Model& model, DataTpl<T>& data, const Math::VectorNTp
                      Math::VectorNTpl<T>& QDDot,
                      const std::vector<Math::SpatialVectorTpl<T> >* f_ext) {
   const char* fn = "ForwardDynamics";
+  Internal::checkData(fn, model, data);
   Internal::checkQ(fn, model, Q);
   Internal::checkQDot(fn, model, QDot, "QDot");
   Internal::checkQDot(fn, model, Tau, "Tau");
@@ -354,13 +358,14 @@ void calcMInvTimesTau(const Model& model, DataTpl<T>& data, const Math::VectorNT
                       const Math::VectorNTpl<T>& Tau, Math::VectorNTpl<T>& QDDot,
                       bool update_kinematics) {
   const char* fn = "CalcMInvTimesTau";
+  Internal::checkData(fn, model, data);
   Internal::checkQDot(fn, model, Tau, "Tau");
   Internal::checkVectorSize(fn, "QDDot", QDDot, model.qdot_size, "model.qdot_size");
   const unsigned int n = static_cast<unsigned int>(model.mBodies.size());
   if (update_kinematics) {
     Internal::checkQ(fn, model, Q);
     for (unsigned int i = 1; i < n; ++i)
-      jcalc_X_lambda_S(model, data, i, Q);
+      Internal::jcalcImpl<T>(model, data, i, Q, nullptr);
   }
   for (unsigned int i = 1; i < n; ++i) {
     Internal::castScalar<T>(model.I[i]).setSpatialMatrix(data.IA[i]);

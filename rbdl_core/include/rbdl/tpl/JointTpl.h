@@ -9,6 +9,28 @@
 #include "rbdl/tpl/SinCos.h"
 
 namespace RigidBodyDynamics {
+namespace Internal {
+
+/// The entries of body i that do not depend on the state: the motion
+/// subspace of a built-in joint (S or multdof3_S) and Ic = I.
+template <typename T>
+void initBodyEntries(const Model& model, DataTpl<T>& data, size_t i) {
+  const Joint& joint = model.mJoints[i];
+  if (joint.mJointType != JointTypeCustom) {
+    if (joint.mDoFCount == 1) {
+      data.S[i] = joint.mJointAxes[0].template cast<T>();
+    } else if (joint.mJointType == JointTypeSpherical) {
+      // qdot of a spherical joint is the angular velocity in body coordinates.
+      data.multdof3_S[i].template topRows<3>().setIdentity();
+    } else if (joint.mDoFCount == 3) {
+      for (int k = 0; k < 3; ++k)
+        data.multdof3_S[i].col(k) = joint.mJointAxes[k].template cast<T>();
+    }
+  }
+  data.Ic[i] = model.I[i].template cast<T>();
+}
+
+}  // namespace Internal
 
 template <typename T>
 void DataTpl<T>::resize(const Model& model) {
@@ -52,20 +74,32 @@ void DataTpl<T>::resize(const Model& model) {
   derivative_work.H.setZero(model.qdot_size, model.qdot_size);
   derivative_work.dtau_dqdot.setZero(model.qdot_size, model.qdot_size);
   derivative_work.rhs.setZero(model.qdot_size);
-  for (size_t i = 1; i < n; ++i) {
-    const Joint& joint = model.mJoints[i];
-    if (joint.mJointType == JointTypeCustom) continue;
-    if (joint.mDoFCount == 1) {
-      S[i] = joint.mJointAxes[0].template cast<T>();
-    } else if (joint.mJointType == JointTypeSpherical) {
-      // qdot of a spherical joint is the angular velocity in body coordinates.
-      multdof3_S[i].template topRows<3>().setIdentity();
-    } else if (joint.mDoFCount == 3) {
-      for (int k = 0; k < 3; ++k)
-        multdof3_S[i].col(k) = joint.mJointAxes[k].template cast<T>();
-    }
-    Ic[i] = model.I[i].template cast<T>();
-  }
+  for (size_t i = 1; i < n; ++i)
+    Internal::initBodyEntries(model, *this, i);
+  model_revision = model.structure_revision;
+}
+
+template <typename T>
+void DataTpl<T>::appendBody(const Model& model) {
+  const size_t i = model.mBodies.size() - 1;
+  const SpatialVector zero = SpatialVector::Zero();
+  for (auto* per_body : {&v, &a, &v_J, &c_J, &S, &c, &pA, &U, &f, &hc, &hdotc, &derivative_work.v,
+                         &derivative_work.a, &derivative_work.F, &derivative_work.F_ext})
+    per_body->resize(i + 1, zero);
+  multdof3_S.resize(i + 1, Matrix63::Zero());
+  multdof3_U.resize(i + 1, Matrix63::Zero());
+  X_J.resize(i + 1, SpatialTransform());
+  X_lambda.resize(i + 1, SpatialTransform());
+  X_base.resize(i + 1, SpatialTransform());
+  IA.resize(i + 1, SpatialMatrix::Zero());
+  multdof3_Dinv.resize(i + 1, Matrix3::Zero());
+  multdof3_u.resize(i + 1, Vector3::Zero());
+  Ic.resize(i + 1, SpatialRigidBodyInertia());
+  Ic_base.resize(i + 1, SpatialRigidBodyInertia());
+  derivative_work.Ic.resize(i + 1, SpatialRigidBodyInertia());
+  derivative_work.Tc.resize(i + 1, Matrix3::Zero());
+  derivative_work.pc.resize(i + 1, Vector3::Zero());
+  Internal::initBodyEntries(model, *this, i);
 }
 
 namespace Internal {
@@ -261,12 +295,30 @@ void jcalcImpl(const Model& model, DataTpl<T>& data, unsigned int i, const Math:
   data.X_lambda[i] = XJ * castScalar<T>(model.X_T[i]);
 }
 
+/// The checks of the public jcalc forms: a Data of this model, a movable
+/// body's joint, and q (and qdot) of the model's sizes.
+template <typename T>
+void checkJointCall(const char* function, const Model& model, DataTpl<T>& data,
+                    unsigned int joint_id, const Math::VectorNTpl<T>& q,
+                    const Math::VectorNTpl<T>* qdot) {
+  checkData(function, model, data);
+  if (joint_id == 0 || joint_id >= model.mBodies.size()) {
+    std::ostringstream msg;
+    msg << function << ": expected a joint id in [1, " << model.mBodies.size() - 1
+        << "] (a movable body), got " << joint_id;
+    throw Errors::RBDLInvalidParameterError(msg.str());
+  }
+  checkVectorSize(function, "q", q, model.q_size, "model.q_size");
+  if (qdot) checkVectorSize(function, "qdot", *qdot, model.qdot_size, "model.qdot_size");
+}
+
 }  // namespace Internal
 
 /// Joint calculation for joint i: X_J, X_lambda, S, v_J and c_J (Data form).
 template <typename T>
 void jcalc(const Model& model, DataTpl<T>& data, unsigned int joint_id,
            const Math::VectorNTpl<T>& q, const Math::VectorNTpl<T>& qdot) {
+  Internal::checkJointCall<T>("jcalc", model, data, joint_id, q, &qdot);
   Internal::jcalcImpl<T>(model, data, joint_id, q, &qdot);
 }
 
@@ -274,6 +326,7 @@ void jcalc(const Model& model, DataTpl<T>& data, unsigned int joint_id,
 template <typename T>
 void jcalc_X_lambda_S(const Model& model, DataTpl<T>& data, unsigned int joint_id,
                       const Math::VectorNTpl<T>& q) {
+  Internal::checkJointCall<T>("jcalc_X_lambda_S", model, data, joint_id, q, nullptr);
   Internal::jcalcImpl<T>(model, data, joint_id, q, nullptr);
 }
 
@@ -300,7 +353,7 @@ inline void forwardVelocityStep(const Model& model, DataTpl<T>& data, unsigned i
   if (joint_axis)
     jcalcCoordinateRotation(model, data, i, joint_axis, q, &qdot);
   else
-    jcalc(model, data, i, q, qdot);
+    jcalcImpl<T>(model, data, i, q, &qdot);
   updateBaseTransform(model, data, i);
   const unsigned int lambda = model.lambda[i];
   // AD scalars take the general path: its products keep the derivative

@@ -70,6 +70,7 @@ template <typename T>
 void updateKinematicsOfBodies(const char* fn, const Model& model, DataTpl<T>& data,
                               unsigned int first_body, const Math::VectorNTpl<T>* Q,
                               const Math::VectorNTpl<T>* QDot, const Math::VectorNTpl<T>* QDDot) {
+  checkData(fn, model, data);
   const unsigned int n = static_cast<unsigned int>(model.mBodies.size());
   if (Q) checkQ(fn, model, *Q);
   if (QDot) {
@@ -84,7 +85,7 @@ void updateKinematicsOfBodies(const char* fn, const Model& model, DataTpl<T>& da
   // state that this update leaves as it was.
   if (Q && !QDot) {
     for (unsigned int i = first_body; i < n; ++i) {
-      jcalc_X_lambda_S(model, data, i, *Q);
+      jcalcImpl<T>(model, data, i, *Q, nullptr);
       updateBaseTransform(model, data, i);
     }
   }
@@ -149,6 +150,7 @@ Math::Vector3Tpl<T> CalcBodyToBaseCoordinates(const Model& model, DataTpl<T>& da
                                               const Math::VectorNTpl<T>& Q, unsigned int body_id,
                                               const Eigen::Matrix<T, 3, 1>& body_point_position,
                                               bool update_kinematics) {
+  Internal::checkData("CalcBodyToBaseCoordinates", model, data);
   Internal::checkBodyId("CalcBodyToBaseCoordinates", model, body_id);
   if (update_kinematics) UpdateKinematicsCustom<T>(model, data, &Q, nullptr, nullptr);
   const Math::SpatialTransformTpl<T> X = Internal::bodyBaseTransform(model, data, body_id);
@@ -160,6 +162,7 @@ Math::Vector3Tpl<T> CalcBaseToBodyCoordinates(const Model& model, DataTpl<T>& da
                                               const Math::VectorNTpl<T>& Q, unsigned int body_id,
                                               const Eigen::Matrix<T, 3, 1>& base_point_position,
                                               bool update_kinematics) {
+  Internal::checkData("CalcBaseToBodyCoordinates", model, data);
   Internal::checkBodyId("CalcBaseToBodyCoordinates", model, body_id);
   if (update_kinematics) UpdateKinematicsCustom<T>(model, data, &Q, nullptr, nullptr);
   const Math::SpatialTransformTpl<T> X = Internal::bodyBaseTransform(model, data, body_id);
@@ -170,6 +173,7 @@ template <typename T>
 Math::Matrix3Tpl<T> CalcBodyWorldOrientation(const Model& model, DataTpl<T>& data,
                                              const Math::VectorNTpl<T>& Q,
                                              const unsigned int body_id, bool update_kinematics) {
+  Internal::checkData("CalcBodyWorldOrientation", model, data);
   Internal::checkBodyId("CalcBodyWorldOrientation", model, body_id);
   if (update_kinematics) UpdateKinematicsCustom<T>(model, data, &Q, nullptr, nullptr);
   return Internal::bodyBaseTransform(model, data, body_id).E;
@@ -179,6 +183,7 @@ template <typename T>
 void CalcPointJacobian(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                        unsigned int body_id, const Eigen::Matrix<T, 3, 1>& point_position,
                        Math::MatrixNTpl<T>& G, bool update_kinematics) {
+  Internal::checkData("CalcPointJacobian", model, data);
   Internal::checkMatrixSize("CalcPointJacobian", "G", G, 3, model.qdot_size, "3 x model.qdot_size");
   const Math::Vector3Tpl<T> p =
       CalcBodyToBaseCoordinates<T>(model, data, Q, body_id, point_position, update_kinematics);
@@ -196,6 +201,7 @@ template <typename T>
 void CalcPointJacobian6D(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                          unsigned int body_id, const Eigen::Matrix<T, 3, 1>& point_position,
                          Math::MatrixNTpl<T>& G, bool update_kinematics) {
+  Internal::checkData("CalcPointJacobian6D", model, data);
   Internal::checkMatrixSize("CalcPointJacobian6D", "G", G, 6, model.qdot_size,
                             "6 x model.qdot_size");
   const Math::Vector3Tpl<T> p =
@@ -212,6 +218,7 @@ void CalcPointJacobian6D(const Model& model, DataTpl<T>& data, const Math::Vecto
 template <typename T>
 void CalcBodySpatialJacobian(const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
                              unsigned int body_id, Math::MatrixNTpl<T>& G, bool update_kinematics) {
+  Internal::checkData("CalcBodySpatialJacobian", model, data);
   Internal::checkBodyId("CalcBodySpatialJacobian", model, body_id);
   Internal::checkMatrixSize("CalcBodySpatialJacobian", "G", G, 6, model.qdot_size,
                             "6 x model.qdot_size");
@@ -231,6 +238,7 @@ Math::SpatialVectorTpl<T> CalcPointVelocity6D(const Model& model, DataTpl<T>& da
                                               const Math::VectorNTpl<T>& QDot, unsigned int body_id,
                                               const Eigen::Matrix<T, 3, 1>& point_position,
                                               bool update_kinematics) {
+  Internal::checkData("CalcPointVelocity6D", model, data);
   Internal::checkBodyId("CalcPointVelocity6D", model, body_id);
   if (update_kinematics) UpdateKinematicsCustom<T>(model, data, &Q, &QDot, nullptr);
   const unsigned int ref = Internal::movableBodyOf(model, body_id);
@@ -255,6 +263,7 @@ Math::SpatialVectorTpl<T> CalcPointAcceleration6D(
     const Model& model, DataTpl<T>& data, const Math::VectorNTpl<T>& Q,
     const Math::VectorNTpl<T>& QDot, const Math::VectorNTpl<T>& QDDot, unsigned int body_id,
     const Eigen::Matrix<T, 3, 1>& point_position, bool update_kinematics) {
+  Internal::checkData("CalcPointAcceleration6D", model, data);
   Internal::checkBodyId("CalcPointAcceleration6D", model, body_id);
   if (update_kinematics) UpdateKinematicsCustom<T>(model, data, &Q, &QDot, &QDDot);
   const unsigned int ref = Internal::movableBodyOf(model, body_id);
