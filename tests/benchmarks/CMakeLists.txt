@@ -8,6 +8,13 @@ if(SINEW_BUILD_ADDON_URDFREADER)
   target_compile_definitions(sinew-bench-core PRIVATE SINEW_BENCH_URDF
     SINEW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 endif()
+# Building models (AddBody and URDF chains up to 10,000 bodies): time per body.
+if(SINEW_BUILD_ADDON_URDFREADER)
+  add_executable(sinew-bench-build bench_build.cc)
+  target_link_libraries(sinew-bench-build PRIVATE Sinew::core Sinew::urdfreader
+    benchmark::benchmark)
+  sinew_target_warnings(sinew-bench-build)
+endif()
 if(SINEW_BUILD_ADDON_MUSCLE)
   add_executable(sinew-bench-muscle bench_muscle.cc)
   target_link_libraries(sinew-bench-muscle PRIVATE Sinew::muscle benchmark::benchmark)

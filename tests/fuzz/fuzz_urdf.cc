@@ -5,6 +5,7 @@
 #include <rbdl/rbdl.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -30,6 +31,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         RigidBodyDynamics::Math::VectorNd::Zero(model.qdot_size);
     RigidBodyDynamics::Math::VectorNd out(model.qdot_size);
     RigidBodyDynamics::InverseDynamics(model, q, v, v, out);
+    // ... and give finite numbers: the reader refuses magnitudes that overflow.
+    RigidBodyDynamics::Math::MatrixNd H =
+        RigidBodyDynamics::Math::MatrixNd::Zero(model.qdot_size, model.qdot_size);
+    RigidBodyDynamics::CompositeRigidBodyAlgorithm(model, q, H);
+    if (!out.allFinite() || !H.allFinite()) std::abort();
   }
   return 0;
 }

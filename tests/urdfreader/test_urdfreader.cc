@@ -3,6 +3,7 @@
 #include <rbdl/addons/urdfreader/urdfreader.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
 #include <random>
 
@@ -408,6 +409,96 @@ TEST(BadInput, FilesAndParseErrorsNameTheOffender) {
   used.AddBody(0, SpatialTransform(), Joint(JointTypeRevoluteX),
                Body(1., Vector3d::Zero(), Vector3d::Ones()));
   EXPECT_THROW(URDFReadFromString(kTwoLinks, &used, false), Errors::RBDLInvalidParameterError);
+}
+
+/// A chain of n revolute links, each 0.1 m from its parent.
+std::string chainUrdf(unsigned int n) {
+  std::string xml = "<robot name=\"chain\"><link name=\"l0\"/>";
+  for (unsigned int i = 1; i <= n; ++i) {
+    const std::string link = "l" + std::to_string(i), parent = "l" + std::to_string(i - 1);
+    xml += linkWithInertia(link, "1", kGoodInertia) + "<joint name=\"j" + std::to_string(i) +
+           "\" type=\"continuous\"><parent link=\"" + parent + "\"/><child link=\"" + link +
+           "\"/><origin xyz=\"0 0 0.1\"/><axis xyz=\"0 1 0\"/></joint>";
+  }
+  return xml + "</robot>";
+}
+
+TEST(BadInput, DeepNestingIsRefusedBeforeParsing) {
+  // 200,000 nested elements crashed TinyXML's recursive parser (SIGSEGV).
+  const size_t depth = 200000;
+  std::string nested;
+  nested.reserve(8 * depth);
+  for (size_t i = 0; i < depth; ++i)
+    nested += "<a>";
+  for (size_t i = 0; i < depth; ++i)
+    nested += "</a>";
+  expectParseError(robotWith("\n<link name=\"a\">" + nested + "</link>"),
+                   {"<string>", "nested more than 1000 deep", "depth 1001", "line 2"});
+  // Nesting within a single line of text without any newline names line 1.
+  std::string unclosed;
+  for (size_t i = 0; i < 1500; ++i)
+    unclosed += "<b x='1'>";
+  expectParseError(robotWith(kLinkA + unclosed), {"depth 1001", "line 1"});
+  // Markup inside comments, CDATA and attribute values is not nesting;
+  // self-closing and closed elements do not add up.
+  std::string markup, closing, siblings;
+  for (size_t i = 0; i < 2000; ++i)
+    markup += "<c>", closing += "'/>";
+  for (size_t i = 0; i < 3000; ++i)
+    siblings += "<d/><e></e>";
+  const std::string fine = "<?xml version=\"1.0\"?><!DOCTYPE robot>\n<robot name=\"ok\"><!-- " +
+                           markup + " --><link name=\"a\" note=\"" + closing + "\"><![CDATA[" +
+                           markup + "]]>" + siblings + "</link></robot>";
+  Model model;
+  EXPECT_TRUE(URDFReadFromString(fine.c_str(), &model, false));
+  // TinyXML ends "<?...", "<!..." markup at its first '>' and parses what
+  // follows as elements, so the count must not skip to "?>" or past "]>".
+  for (const std::string& opener : {std::string("<?pi "), std::string("<!DOCTYPE r [ ")})
+    expectParseError(robotWith(kLinkA + opener + unclosed + " ?>"), {"nested more than 1000"});
+  // A quote that does not open an attribute value hides nothing.
+  expectParseError(robotWith(kLinkA + "<f g=h'>" + unclosed + "'/>"), {"nested more than 1000"});
+}
+
+TEST(BadInput, HugeMassesAndDistancesAreRefusedNamingTheElement) {
+  // Finite but huge values loaded and then gave H(0, 0) = NaN.
+  expectParseError(
+      robotWith(kLinkA + linkWithInertia("b", "1e308", kGoodInertia) + revolute("j", "a", "b")),
+      {"link 'b'", "<mass value>", "expected at most 1e+12 kg", "got 1e+308"});
+  expectParseError(robotWith(kLinkA +
+                             "<link name=\"b\"><inertial><origin xyz=\"0 1e308 0\"/><mass "
+                             "value=\"1\"/><inertia " +
+                             kGoodInertia + "/></inertial></link>" + revolute("j", "a", "b")),
+                   {"link 'b'", "<inertial><origin xyz>", "got 1e+308 m"});
+  expectParseError(
+      robotWith(kLinkA +
+                linkWithInertia("b", "1",
+                                "ixx=\"1e300\" ixy=\"0\" ixz=\"0\" iyy=\"1e300\" iyz=\"0\" "
+                                "izz=\"1e300\"") +
+                revolute("j", "a", "b")),
+      {"link 'b'", "<inertia>"});
+  expectParseError(robotWith(kLinkA + linkWithInertia("b", "1", kGoodInertia) +
+                             "<joint name=\"far\" type=\"fixed\"><parent link=\"a\"/><child "
+                             "link=\"b\"/><origin xyz=\"1e308 0 0\"/></joint>"),
+                   {"joint 'far'", "<origin xyz>", "expected at most 1e+06 m"});
+}
+
+TEST(Features, LongChainsLoadInLinearTime) {
+  // Reading a 1,000-link chain took 45 s (cubic AddBody, quadratic loop
+  // check, recursion per link); a 5,000-link chain now takes well under a
+  // second, so the generous bound only catches a return of the blow-up.
+  const std::string xml = chainUrdf(5000);
+  Model model;
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_TRUE(URDFReadFromString(xml.c_str(), &model, false));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(model.dof_count, 5000u);
+  EXPECT_EQ(model.mBodies.size(), 5001u);
+  EXPECT_LT(seconds, 20.) << "reading a 5,000-link chain";
+  const VectorNd q = VectorNd::Constant(5000, 0.01);
+  VectorNd qdd(5000);
+  ForwardDynamics(model, q, q, q, qdd);
+  EXPECT_TRUE(qdd.allFinite());
 }
 
 }  // namespace

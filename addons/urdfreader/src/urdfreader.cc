@@ -5,6 +5,8 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -89,10 +91,79 @@ void checkEncoding(const std::string& xml, const std::string& source) {
   }
 }
 
+/// Deepest element nesting accepted. TinyXML (under urdfdom) parses nested
+/// elements by recursion, so a deep enough document overflows the stack; a
+/// URDF nests about five deep.
+constexpr size_t kMaxElementDepth = 1000;
+
+/// Refuses XML whose elements nest deeper than kMaxElementDepth, before any
+/// parser recurses: one linear scan over the text that counts start and end
+/// tags. It splits the text as TinyXML does, never skipping more than TinyXML
+/// does (which could hide nesting from the count): comments up to "-->",
+/// CDATA up to "]]>", other "<!" and "<?" markup up to the first '>', and
+/// quoted attribute values (a quote right after '=').
+void checkNesting(const std::string& xml, const std::string& source) {
+  const size_t n = xml.size();
+  size_t depth = 0, line = 1, i = 0;
+  // Advances i past the first occurrence of `end` (or to the end of the text).
+  auto skipPast = [&](const char* end) {
+    const size_t found = xml.find(end, i);
+    const size_t stop = found == std::string::npos ? n : found + std::strlen(end);
+    for (; i < stop; ++i)
+      if (xml[i] == '\n') ++line;
+  };
+  while (i < n) {
+    if (xml[i] != '<') {
+      if (xml[i] == '\n') ++line;
+      ++i;
+      continue;
+    }
+    if (xml.compare(i, 4, "<!--") == 0) {
+      skipPast("-->");
+      continue;
+    }
+    if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      skipPast("]]>");
+      continue;
+    }
+    if (xml.compare(i, 2, "<!") == 0 || xml.compare(i, 2, "<?") == 0) {
+      skipPast(">");
+      continue;
+    }
+    const bool end_tag = i + 1 < n && xml[i + 1] == '/';
+    const size_t tag_line = line;
+    char quote = 0, previous = 0;
+    for (++i; i < n; ++i) {
+      const char t = xml[i];
+      if (t == '\n') ++line;
+      if (quote) {
+        if (t == quote) quote = 0;
+        continue;
+      }
+      if ((t == '"' || t == '\'') && previous == '=') {
+        quote = t;
+      } else if (t == '>') {
+        break;
+      }
+      if (!std::isspace(static_cast<unsigned char>(t))) previous = t;
+    }
+    ++i;
+    if (end_tag) {
+      if (depth > 0) --depth;
+    } else if (previous != '/' && ++depth > kMaxElementDepth) {
+      std::ostringstream msg;
+      msg << "elements nested more than " << kMaxElementDepth << " deep (depth " << depth
+          << " at line " << tag_line << "); a URDF nests a few levels";
+      parseError(source, msg.str());
+    }
+  }
+}
+
 /// Checks the XML and the link/joint graph before urdfdom sees it: urdfdom
 /// leaks memory on kinematic loops and names no link in several errors.
 void checkTopology(const std::string& xml, const std::string& source) {
   checkEncoding(xml, source);
+  checkNesting(xml, source);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {
@@ -137,16 +208,26 @@ void checkTopology(const std::string& xml, const std::string& source) {
     parent_of[child_link] = parent_link;
   }
   std::vector<std::string> roots;
+  // Each link has at most one parent, so walking up from every link finds
+  // each cycle. A walk stops at a link known to reach a root, which keeps the
+  // whole check O(n log n) even for a long chain.
+  std::set<std::string> reaches_root;
   for (const std::string& link : links) {
     if (!parent_of.count(link)) roots.push_back(link);
-    // Walk up; more steps than links means a cycle.
-    std::string current = link;
-    for (size_t steps = 0; parent_of.count(current); ++steps) {
-      current = parent_of[current];
-      if (steps > links.size())
-        parseError(source, "kinematic loop through link '" + link + "' (joint '" +
-                               joint_of_child[link] + "')");
+    std::vector<const std::string*> path;
+    std::set<std::string> on_path;
+    const std::string* current = &link;
+    while (!reaches_root.count(*current)) {
+      if (!on_path.insert(*current).second)
+        parseError(source, "kinematic loop through link '" + *current + "' (joint '" +
+                               joint_of_child[*current] + "')");
+      path.push_back(current);
+      const auto parent = parent_of.find(*current);
+      if (parent == parent_of.end()) break;
+      current = &parent->second;
     }
+    for (const std::string* visited : path)
+      reaches_root.insert(*visited);
   }
   if (roots.empty()) parseError(source, "no root link (every link has a parent)");
   if (roots.size() > 1) {
@@ -183,6 +264,19 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
     parseError(source, reasons.empty() ? "urdfdom could not parse the file" : join(reasons));
   }
   return model;
+}
+
+// Bounds on the magnitudes a URDF may give. Finite but huge values (a mass
+// or an origin of 1e308) overflow in the products of the dynamics (m r^2,
+// I v^2) and turn H or qddot into NaN; these bounds are far beyond any robot
+// or human model and far below that overflow.
+constexpr double kMaxMass = 1e12;     // kg
+constexpr double kMaxInertia = 1e15;  // kg m^2
+constexpr double kMaxDistance = 1e6;  // m
+
+/// The largest absolute coordinate of a vector.
+double magnitude(const urdf::Vector3& v) {
+  return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
 }
 
 bool finite(const urdf::Vector3& v) {
@@ -279,6 +373,10 @@ class Builder {
       msg << what << ": negative mass " << in.mass << " kg";
       parseError(source_, msg.str());
     }
+    checkBound(what + ": <mass value>", in.mass, kMaxMass, "kg");
+    checkBound(what + ": <inertial><origin xyz>", magnitude(in.origin.position), kMaxDistance, "m");
+    for (const double moment : {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz})
+      checkBound(what + ": <inertia>", std::fabs(moment), kMaxInertia, "kg m^2");
     const Matrix3d I(in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz);
     if (I.isZero(0.)) {
       if (in.mass > 0.) warn(what + ": mass " + std::to_string(in.mass) + " kg with zero inertia");
@@ -311,12 +409,23 @@ class Builder {
     if (!finite(joint.parent_to_joint_origin_transform))
       parseError(source_, what + ": <origin> has a non-finite number");
     if (!finite(joint.axis)) parseError(source_, what + ": <axis> has a non-finite number");
+    checkBound(what + ": <origin xyz>", magnitude(joint.parent_to_joint_origin_transform.position),
+               kMaxDistance, "m");
     if (joint.limits && (std::isnan(joint.limits->lower) || std::isnan(joint.limits->upper) ||
                          std::isnan(joint.limits->velocity) || std::isnan(joint.limits->effort)))
       parseError(source_, what + ": <limit> has a non-finite number");
     if (joint.dynamics &&
         (!std::isfinite(joint.dynamics->damping) || !std::isfinite(joint.dynamics->friction)))
       parseError(source_, what + ": <dynamics> has a non-finite number");
+  }
+
+  /// Refuses a magnitude beyond its bound (see kMaxMass).
+  void checkBound(const std::string& what, double value, double bound, const char* unit) {
+    if (value <= bound) return;
+    std::ostringstream msg;
+    msg << what << ": expected at most " << bound << " " << unit << " in magnitude, got " << value
+        << " " << unit;
+    parseError(source_, msg.str());
   }
 
   void warn(const std::string& text) {
@@ -344,11 +453,22 @@ class Builder {
     return axis / norm;
   }
 
-  void addChildren(const urdf::Link& link) {
-    for (const urdf::JointSharedPtr& joint : link.child_joints) {
-      if (!selected_.count(joint->child_link_name)) continue;
-      addJoint(*joint);
-      addChildren(*urdf_.getLink(joint->child_link_name));
+  /// Adds the joints below `root` depth first, children in file order. An
+  /// explicit stack instead of recursion, so that a long chain cannot
+  /// overflow the call stack.
+  void addChildren(const urdf::Link& root) {
+    std::vector<std::pair<const urdf::Link*, size_t> > stack{{&root, 0}};
+    while (!stack.empty()) {
+      const urdf::Link& link = *stack.back().first;
+      const size_t next = stack.back().second++;
+      if (next >= link.child_joints.size()) {
+        stack.pop_back();
+        continue;
+      }
+      const urdf::Joint& joint = *link.child_joints[next];
+      if (!selected_.count(joint.child_link_name)) continue;
+      addJoint(joint);
+      stack.emplace_back(urdf_.getLink(joint.child_link_name).get(), 0);
     }
   }
 
