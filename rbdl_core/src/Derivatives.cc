@@ -267,6 +267,7 @@ void checkInputs(const char* fn, const Model& model, Data& data, const VectorNd&
                  const VectorNd& QDot, const VectorNd& third, const char* third_name,
                  const std::vector<SpatialVector>* f_ext) {
   Internal::checkData(fn, model, data);
+  Internal::checkGravity(fn, model);
   Internal::checkQ(fn, model, Q);
   Internal::checkQDot(fn, model, QDot, "QDot");
   Internal::checkQDot(fn, model, third, third_name);
@@ -382,6 +383,7 @@ void pointAccelerationDerivatives(const char* fn, const Model& model, Data& data
                                   MatrixNd& da_dqdot, bool update_kinematics) {
   checkInputs(fn, model, data, Q, QDot, QDDot, "QDDot", nullptr);
   Internal::checkBodyId(fn, model, body_id);
+  Internal::checkFinite(fn, "point_position", point_position);
   const Eigen::Index n = model.qdot_size;
   for (MatrixNd* m : {&dv_dq, &da_dq, &da_dqdot}) {
     if (m->rows() != 6 || m->cols() != n) m->resize(6, n);
@@ -463,6 +465,7 @@ void CalcPointJacobian6DTransposeDerivative(const Model& model, Data& data, cons
   Internal::checkData(fn, model, data);
   Internal::checkQ(fn, model, Q);
   Internal::checkBodyId(fn, model, body_id);
+  Internal::checkFinite(fn, "point_position", point_position);
   checkSupportedJoints(fn, model);
   const Eigen::Index n = model.qdot_size;
   for (int r = 0; r < 6; ++r)

@@ -97,6 +97,14 @@ void throwNonFinite(const char* function, const char* argument, long index, doub
   throw Errors::RBDLInvalidParameterError(msg.str());
 }
 
+void throwNonFiniteResult(const char* function, const char* result, long index, double value) {
+  std::ostringstream msg;
+  msg << function << ": the result " << result << "[" << index << "] is " << value
+      << ": the arguments are finite but so large that the computation overflows; expected "
+         "magnitudes a double can multiply (e.g. QDot well below 1e150)";
+  throw Errors::RBDLInvalidParameterError(msg.str());
+}
+
 void throwInvalidBodyId(const char* function, const Model& model, unsigned int body_id) {
   std::ostringstream msg;
   msg << function << ": body id " << body_id << " is not a body of the model (movable ids 1.."

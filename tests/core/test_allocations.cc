@@ -112,7 +112,10 @@ TEST(Allocations, AlgorithmsDoNotAllocate) {
             countAllocations([&] { sink6 += CalcPointVelocity6D(cmodel, data, q, qd, body, p); }));
   EXPECT_EQ(0, countAllocations(
                    [&] { sink6 += CalcPointAcceleration6D(cmodel, data, q, qd, qdd, body, p); }));
-  // The RBDL-style forms on the Model's own state.
+  // The RBDL-style forms on the Model's own state. AddBody leaves its
+  // DoF-sized members to the first call (so that building is linear), which
+  // sizes them once; from then on nothing is allocated.
+  EXPECT_GT(countAllocations([&] { ForwardDynamics(model, q, qd, tau, qdd); }), 0);
   EXPECT_EQ(0, countAllocations([&] { ForwardDynamics(model, q, qd, tau, qdd); }));
   EXPECT_EQ(0, countAllocations([&] { InverseDynamics(model, q, qd, qdd, out); }));
   EXPECT_EQ(0, countAllocations([&] { CompositeRigidBodyAlgorithm(model, q, H); }));

@@ -3,6 +3,7 @@
 #include <rbdl/tpl/Common.h>
 
 #include <functional>
+#include <limits>
 
 #include "test_helpers.h"
 
@@ -407,6 +408,63 @@ TEST(DataOfAnotherModel, ModelsOwnStateFollowsAddBody) {
     ForwardDynamics(model, data, q, q, q, qdd_data);
     EXPECT_EQ(qdd, qdd_data);
   }
+}
+
+// ---- Non-finite arguments and overflowing results (issue 28, item 7).
+
+TEST(NonFinite, PointsGravityAndOverflowAreRefused) {
+  Model model = revoluteChain(3);
+  const VectorNd q = VectorNd::Constant(3, 0.1);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  MatrixNd G3 = MatrixNd::Zero(3, 3), G6 = MatrixNd::Zero(6, 3);
+  const Vector3d nan_point(0., nan, 0.), inf_point(inf, 0., 0.);
+  // A NaN point gave an all-NaN Jacobian, an infinite one an infinite position.
+  EXPECT_ERROR(CalcPointJacobian(model, q, 2, nan_point, G3), Errors::RBDLInvalidParameterError,
+               "CalcPointJacobian", "point_position[1] is nan");
+  EXPECT_ERROR(CalcPointJacobian6D(model, q, 2, nan_point, G6), Errors::RBDLInvalidParameterError,
+               "CalcPointJacobian6D", "point_position[1]");
+  EXPECT_ERROR(CalcBodyToBaseCoordinates(model, q, 2, inf_point), Errors::RBDLInvalidParameterError,
+               "CalcBodyToBaseCoordinates", "body_point_position[0] is inf");
+  EXPECT_ERROR(CalcBaseToBodyCoordinates(model, q, 2, inf_point), Errors::RBDLInvalidParameterError,
+               "CalcBaseToBodyCoordinates", "base_point_position[0]");
+  EXPECT_ERROR(CalcPointVelocity(model, q, q, 2, nan_point), Errors::RBDLInvalidParameterError,
+               "CalcPointVelocity6D", "point_position");
+  EXPECT_ERROR(CalcPointAcceleration(model, q, q, q, 2, nan_point),
+               Errors::RBDLInvalidParameterError, "CalcPointAcceleration6D", "point_position");
+  Data data(model);
+  MatrixNd A, B, C;
+  EXPECT_ERROR(CalcPointAccelerationDerivatives(model, data, q, q, q, 2, nan_point, A, B, C),
+               Errors::RBDLInvalidParameterError, "CalcPointAccelerationDerivatives",
+               "point_position");
+  EXPECT_ERROR(CalcPointJacobian6DTransposeDerivative(model, data, q, 2, inf_point,
+                                                      SpatialVector::Ones(), nullptr, A),
+               Errors::RBDLInvalidParameterError, "point_position");
+  // NaN gravity gave NaN torques and accelerations.
+  VectorNd out(3);
+  model.gravity = Vector3d(0., nan, 0.);
+  EXPECT_ERROR(ForwardDynamics(model, q, q, q, out), Errors::RBDLInvalidParameterError,
+               "ForwardDynamics", "model.gravity[1] is nan");
+  EXPECT_ERROR(InverseDynamics(model, q, q, q, out), Errors::RBDLInvalidParameterError,
+               "InverseDynamics", "model.gravity");
+  EXPECT_ERROR(NonlinearEffects(model, q, q, out), Errors::RBDLInvalidParameterError,
+               "NonlinearEffects", "model.gravity");
+  EXPECT_ERROR(InverseDynamicsDerivatives(model, data, q, q, q, A, B),
+               Errors::RBDLInvalidParameterError, "InverseDynamicsDerivatives", "model.gravity");
+  model.gravity = Vector3d(0., -9.81, 0.);
+  // QDot = 1e200 is finite, but v x I v overflows: NaN came out.
+  const VectorNd huge = VectorNd::Constant(3, 1e200);
+  EXPECT_ERROR(ForwardDynamics(model, q, huge, q, out), Errors::RBDLInvalidParameterError,
+               "ForwardDynamics", "the result QDDot[", "overflows");
+  EXPECT_ERROR(InverseDynamics(model, q, huge, q, out), Errors::RBDLInvalidParameterError,
+               "InverseDynamics", "the result Tau[");
+  EXPECT_ERROR(NonlinearEffects(model, q, huge, out), Errors::RBDLInvalidParameterError,
+               "NonlinearEffects", "the result Tau[");
+  EXPECT_ERROR(CalcMInvTimesTau(model, q, VectorNd::Constant(3, 1e308), out),
+               Errors::RBDLInvalidParameterError, "CalcMInvTimesTau", "the result QDDot[");
+  // Ordinary values still pass.
+  EXPECT_NO_THROW(ForwardDynamics(model, q, q, q, out));
+  EXPECT_TRUE(out.allFinite());
 }
 
 }  // namespace

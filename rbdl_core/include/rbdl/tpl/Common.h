@@ -113,29 +113,66 @@ inline void checkVectorSize(const char* function, const char* argument,
     throwSizeMismatch(function, argument, v.rows(), v.cols(), expected, 1, expected_what);
 }
 
+[[noreturn]] RBDL_DLLAPI void throwNonFiniteResult(const char* function, const char* result,
+                                                   long index, double value);
+
+/// True when every entry of v is finite. A double is infinite or NaN when its
+/// 11 exponent bits are all ones, that is when exponent + 1 reaches 0x800.
+/// OR-ing exponent + 1 over all entries is one branch-free integer loop
+/// (which the compiler vectorizes); only when bit 0x800 is set does a caller
+/// search for the offending entry.
+template <typename Derived>
+inline bool allFiniteEntries(const Eigen::MatrixBase<Derived>& v) {
+  if constexpr (std::is_same<typename Derived::Scalar, double>::value) {
+    std::uint64_t exponents_plus_one = 0;
+    for (Eigen::Index k = 0; k < v.size(); ++k) {
+      const double value = v.coeff(k);
+      std::uint64_t bits;
+      std::memcpy(&bits, &value, sizeof bits);
+      exponents_plus_one |= ((bits >> 52) & 0x7ffu) + 1u;
+    }
+    return !(exponents_plus_one & 0x800u);
+  } else {
+    for (Eigen::Index k = 0; k < v.size(); ++k)
+      if (!std::isfinite(scalarValue(v.coeff(k)))) return false;
+    return true;
+  }
+}
+
+/// Checks that every entry of a vector argument (a point, ...) is finite.
+template <typename Derived>
+inline void checkFinite(const char* function, const char* argument,
+                        const Eigen::MatrixBase<Derived>& v) {
+  if (allFiniteEntries(v)) return;
+  for (Eigen::Index k = 0; k < v.size(); ++k) {
+    const double value = scalarValue(v.coeff(k));
+    if (!std::isfinite(value)) throwNonFinite(function, argument, static_cast<long>(k), value);
+  }
+}
+
 /// Checks the size of a vector argument and that all its entries are finite.
 template <typename Derived>
 inline void checkState(const char* function, const char* argument,
                        const Eigen::MatrixBase<Derived>& v, long expected,
                        const char* expected_what) {
   checkVectorSize(function, argument, v, expected, expected_what);
-  if constexpr (std::is_same<typename Derived::Scalar, double>::value) {
-    // A double is infinite or NaN when its 11 exponent bits are all ones, that
-    // is when exponent + 1 reaches 0x800. OR-ing exponent + 1 over all entries
-    // is one branch-free integer loop (which the compiler vectorizes); only
-    // when bit 0x800 is set is the offending entry searched for.
-    std::uint64_t exponents_plus_one = 0;
-    for (long k = 0; k < expected; ++k) {
-      const double value = v.coeff(k);
-      std::uint64_t bits;
-      std::memcpy(&bits, &value, sizeof bits);
-      exponents_plus_one |= ((bits >> 52) & 0x7ffu) + 1u;
-    }
-    if (!(exponents_plus_one & 0x800u)) return;
-  }
-  for (long k = 0; k < expected; ++k) {
+  checkFinite(function, argument, v);
+}
+
+/// Checks that model.gravity is finite (it is a public member, set freely).
+inline void checkGravity(const char* function, const Model& model) {
+  checkFinite(function, "model.gravity", model.gravity);
+}
+
+/// Checks that a result is finite: finite but huge inputs (QDot = 1e200)
+/// overflow in the products of the algorithms and would return NaN.
+template <typename Derived>
+inline void checkResult(const char* function, const char* result,
+                        const Eigen::MatrixBase<Derived>& v) {
+  if (allFiniteEntries(v)) return;
+  for (Eigen::Index k = 0; k < v.size(); ++k) {
     const double value = scalarValue(v.coeff(k));
-    if (!std::isfinite(value)) throwNonFinite(function, argument, k, value);
+    if (!std::isfinite(value)) throwNonFiniteResult(function, result, static_cast<long>(k), value);
   }
 }
 

@@ -203,8 +203,10 @@ void inverseDynamics(const Model& model, DataTpl<T>& data, const Math::VectorNTp
   Internal::checkQDot(fn, model, QDDot, "QDDot");
   Internal::checkVectorSize(fn, "Tau", Tau, model.qdot_size, "model.qdot_size");
   Internal::checkExternalForces(fn, model, f_ext);
+  Internal::checkGravity(fn, model);
   Internal::rneaForwardPass(model, data, Q, QDot, &QDDot, f_ext);
   Internal::rneaBackwardPass(model, data, Tau);
+  Internal::checkResult(fn, "Tau", Tau);
 }
 
 /// NonlinearEffects with its argument checks: the RNEA with QDDot = 0.
@@ -218,8 +220,10 @@ void nonlinearEffects(const Model& model, DataTpl<T>& data, const Math::VectorNT
   Internal::checkQDot(fn, model, QDot, "QDot");
   Internal::checkVectorSize(fn, "Tau", Tau, model.qdot_size, "model.qdot_size");
   Internal::checkExternalForces(fn, model, f_ext);
+  Internal::checkGravity(fn, model);
   Internal::rneaForwardPass<T>(model, data, Q, QDot, nullptr, f_ext);
   Internal::rneaBackwardPass(model, data, Tau);
+  Internal::checkResult(fn, "Tau", Tau);
 }
 
 /// Column(s) q_index.. of data.S_base: the motion subspace of joint i in base
@@ -348,7 +352,9 @@ void forwardDynamics(const Model& model, DataTpl<T>& data, const Math::VectorNTp
   Internal::checkQDot(fn, model, Tau, "Tau");
   Internal::checkVectorSize(fn, "QDDot", QDDot, model.qdot_size, "model.qdot_size");
   Internal::checkExternalForces(fn, model, f_ext);
+  Internal::checkGravity(fn, model);
   forwardDynamicsUnchecked<T>(model, data, Q, QDot, Tau, QDDot, f_ext);
+  Internal::checkResult(fn, "QDDot", QDDot);
 }
 
 /// CalcMInvTimesTau with its argument checks (ABA's passes with QDot = 0
@@ -372,6 +378,7 @@ void calcMInvTimesTau(const Model& model, DataTpl<T>& data, const Math::VectorNT
     data.pA[i].setZero();
   }
   Internal::abaBackwardForward(fn, model, data, Tau, QDDot, false);
+  Internal::checkResult(fn, "QDDot", QDDot);
 }
 
 // The double forms: overloads the public templates resolve to for double.

@@ -151,6 +151,7 @@ Math::Vector3Tpl<T> CalcBodyToBaseCoordinates(const Model& model, DataTpl<T>& da
                                               const Eigen::Matrix<T, 3, 1>& body_point_position,
                                               bool update_kinematics) {
   Internal::checkData("CalcBodyToBaseCoordinates", model, data);
+  Internal::checkFinite("CalcBodyToBaseCoordinates", "body_point_position", body_point_position);
   Internal::checkBodyId("CalcBodyToBaseCoordinates", model, body_id);
   if (update_kinematics) UpdateKinematicsCustom<T>(model, data, &Q, nullptr, nullptr);
   const Math::SpatialTransformTpl<T> X = Internal::bodyBaseTransform(model, data, body_id);
@@ -163,6 +164,7 @@ Math::Vector3Tpl<T> CalcBaseToBodyCoordinates(const Model& model, DataTpl<T>& da
                                               const Eigen::Matrix<T, 3, 1>& base_point_position,
                                               bool update_kinematics) {
   Internal::checkData("CalcBaseToBodyCoordinates", model, data);
+  Internal::checkFinite("CalcBaseToBodyCoordinates", "base_point_position", base_point_position);
   Internal::checkBodyId("CalcBaseToBodyCoordinates", model, body_id);
   if (update_kinematics) UpdateKinematicsCustom<T>(model, data, &Q, nullptr, nullptr);
   const Math::SpatialTransformTpl<T> X = Internal::bodyBaseTransform(model, data, body_id);
@@ -184,6 +186,7 @@ void CalcPointJacobian(const Model& model, DataTpl<T>& data, const Math::VectorN
                        unsigned int body_id, const Eigen::Matrix<T, 3, 1>& point_position,
                        Math::MatrixNTpl<T>& G, bool update_kinematics) {
   Internal::checkData("CalcPointJacobian", model, data);
+  Internal::checkFinite("CalcPointJacobian", "point_position", point_position);
   Internal::checkMatrixSize("CalcPointJacobian", "G", G, 3, model.qdot_size, "3 x model.qdot_size");
   const Math::Vector3Tpl<T> p =
       CalcBodyToBaseCoordinates<T>(model, data, Q, body_id, point_position, update_kinematics);
@@ -202,6 +205,7 @@ void CalcPointJacobian6D(const Model& model, DataTpl<T>& data, const Math::Vecto
                          unsigned int body_id, const Eigen::Matrix<T, 3, 1>& point_position,
                          Math::MatrixNTpl<T>& G, bool update_kinematics) {
   Internal::checkData("CalcPointJacobian6D", model, data);
+  Internal::checkFinite("CalcPointJacobian6D", "point_position", point_position);
   Internal::checkMatrixSize("CalcPointJacobian6D", "G", G, 6, model.qdot_size,
                             "6 x model.qdot_size");
   const Math::Vector3Tpl<T> p =
@@ -239,6 +243,7 @@ Math::SpatialVectorTpl<T> CalcPointVelocity6D(const Model& model, DataTpl<T>& da
                                               const Eigen::Matrix<T, 3, 1>& point_position,
                                               bool update_kinematics) {
   Internal::checkData("CalcPointVelocity6D", model, data);
+  Internal::checkFinite("CalcPointVelocity6D", "point_position", point_position);
   Internal::checkBodyId("CalcPointVelocity6D", model, body_id);
   if (update_kinematics) UpdateKinematicsCustom<T>(model, data, &Q, &QDot, nullptr);
   const unsigned int ref = Internal::movableBodyOf(model, body_id);
@@ -264,6 +269,7 @@ Math::SpatialVectorTpl<T> CalcPointAcceleration6D(
     const Math::VectorNTpl<T>& QDot, const Math::VectorNTpl<T>& QDDot, unsigned int body_id,
     const Eigen::Matrix<T, 3, 1>& point_position, bool update_kinematics) {
   Internal::checkData("CalcPointAcceleration6D", model, data);
+  Internal::checkFinite("CalcPointAcceleration6D", "point_position", point_position);
   Internal::checkBodyId("CalcPointAcceleration6D", model, body_id);
   if (update_kinematics) UpdateKinematicsCustom<T>(model, data, &Q, &QDot, &QDDot);
   const unsigned int ref = Internal::movableBodyOf(model, body_id);
