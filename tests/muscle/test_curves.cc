@@ -277,6 +277,44 @@ TEST(CurveErrors, InvalidParametersAreNamed) {
       Errors::RBDLSizeMismatchError);
   VectorNd two(2);
   EXPECT_THROW(g.calcValue(two), Errors::RBDLDofMismatchError);
+  // A domain with x0 > x1, or end values that are not the curve's ends, were
+  // accepted (issue 28).
+  const MatrixNd P =
+      SegmentedQuinticBezierToolkit::calcQuinticBezierCornerControlPoints(0, 0, 0, 1, 1, 2, 0.5);
+  const MatrixNd X = P.col(0), Y = P.col(1);
+  EXPECT_NO_THROW(SmoothSegmentedFunction(X, Y, 0, 1, 0, 1, 0, 2, "ok"));
+  EXPECT_NE(message([&] {
+              SmoothSegmentedFunction(X, Y, 1, 0, 0, 1, 0, 2, "rev");
+            }).find("'rev': expected x0 < x1, got x0 = 1, x1 = 0"),
+            std::string::npos);
+  EXPECT_NE(message([&] { SmoothSegmentedFunction(X, Y, 0, 1, 0.5, 1, 0, 2, "y0"); })
+                .find("'y0': inconsistent control points: expected the first y control point "
+                      "(y0) = 0.5, got 0"),
+            std::string::npos);
+  EXPECT_NE(message([&] {
+              SmoothSegmentedFunction(X, Y, 0, 2, 0, 1, 0, 2, "x1");
+            }).find("the last x control point (x1)"),
+            std::string::npos);
+  // RBDL's constant curve on the empty domain [0, 0] stays accepted; an
+  // empty domain under a curve that is not constant does not.
+  const MatrixNd Zero = MatrixNd::Zero(6, 1);
+  EXPECT_NO_THROW(SmoothSegmentedFunction(X, Zero, 0, 0, 0, 0, 0, 0, "flat"));
+  EXPECT_NE(message([&] {
+              SmoothSegmentedFunction(X, Y, 0, 0, 0, 1, 0, 2, "empty");
+            }).find("expected x0 < x1"),
+            std::string::npos);
+  MatrixNd X2(6, 2), Y2(6, 2);
+  X2 << X, (X.array() + 1.).matrix();
+  Y2 << Y, (Y.array() + 0.5).matrix();
+  EXPECT_NE(message([&] {
+              SmoothSegmentedFunction(X2, Y2, 0, 2, 0, 1.5, 0, 2, "gap");
+            }).find("the start y of a section"),
+            std::string::npos);
+  EXPECT_NE(message([&] {
+              SegmentedQuinticBezierToolkit::calcQuinticBezierCornerControlPoints(1, 0, 0, 0, 1, 2,
+                                                                                  0.5);
+            }).find("x0 < x1"),
+            std::string::npos);
 }
 
 }  // namespace

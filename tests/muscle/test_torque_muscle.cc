@@ -276,6 +276,34 @@ TEST(Millard2016, BadInputIsNamed) {
   TorqueMuscleParameterFittingData not_converged;
   EXPECT_NE(message([&] { m.setFittedParameters(not_converged); }).find("did not converge"),
             std::string::npos);
+  // Activations outside [0, 1] gave torques beyond the muscle's strength
+  // (89 N m at 1.5), a NaN torque a NaN activation (issue 28).
+  for (const double a : {1.5, -0.1, 1. + 1e-5})
+    EXPECT_NE(message([&] {
+                m.calcJointTorque(0.5, 0., a);
+              }).find("'hip': expected an activation in [0, 1], got"),
+              std::string::npos)
+        << a;
+  TorqueMuscleInfo info;
+  EXPECT_NE(message([&] { m.calcTorqueMuscleInfo(0.5, 0., 2., info); }).find("[0, 1]"),
+            std::string::npos);
+  // The bounds an interior-point optimiser relaxes by 1e-8 still evaluate.
+  EXPECT_NO_THROW(m.calcJointTorque(0.5, 0., 1. + 1e-8));
+  EXPECT_NO_THROW(m.calcJointTorque(0.5, 0., -1e-8));
+  TorqueMuscleSummary summary;
+  EXPECT_NE(message([&] {
+              m.calcActivation(0.5, 0., std::nan(""), summary);
+            }).find("calcActivation: expected a finite joint torque, got nan"),
+            std::string::npos);
+  EXPECT_NE(message([&] { m.calcActivation(std::nan(""), 0., 10., summary); }).find("non-finite"),
+            std::string::npos);
+  EXPECT_NE(message([&] {
+              m.calcMaximumActiveIsometricTorqueScalingFactor(0.5, 0., 1., std::nan(""));
+            }).find("finite joint torque"),
+            std::string::npos);
+  // calcActivation is not clamped (RBDL): a torque beyond the strength needs a > 1.
+  m.calcActivation(0.5, 0., 2. * m.calcJointTorque(0.5, 0., 1.), summary);
+  EXPECT_GT(summary.activation, 1.);
 }
 
 }  // namespace

@@ -223,6 +223,15 @@ int SegmentedQuinticBezierToolkit::calcIndex(double x, const std::vector<VectorN
 
 MatrixNd SegmentedQuinticBezierToolkit::calcQuinticBezierCornerControlPoints(
     double x0, double y0, double dydx0, double x1, double y1, double dydx1, double curviness) {
+  if (!std::isfinite(x0) || !std::isfinite(y0) || !std::isfinite(dydx0) || !std::isfinite(x1) ||
+      !std::isfinite(y1) || !std::isfinite(dydx1) || !(x0 < x1)) {
+    std::ostringstream msg;
+    msg << "SegmentedQuinticBezierToolkit::calcQuinticBezierCornerControlPoints: expected finite "
+           "end points and slopes with x0 < x1, got (x0, y0, dydx0) = ("
+        << x0 << ", " << y0 << ", " << dydx0 << "), (x1, y1, dydx1) = (" << x1 << ", " << y1 << ", "
+        << dydx1 << ")";
+    throw Errors::RBDLInvalidParameterError(msg.str());
+  }
   if (!(curviness >= 0. && curviness <= 1.)) {
     std::ostringstream msg;
     msg << "SegmentedQuinticBezierToolkit::calcQuinticBezierCornerControlPoints: curviness must be "

@@ -55,6 +55,42 @@ void SmoothSegmentedFunction::updSmoothSegmentedFunction(const MatrixNd& mX, con
       !std::isfinite(y0) || !std::isfinite(y1) || !std::isfinite(dydx0) || !std::isfinite(dydx1))
     throw Errors::RBDLInvalidParameterError("SmoothSegmentedFunction '" + name +
                                             "': non-finite control points or end values");
+  // RBDL's flat passive curves (e.g. knee extension) are constant with the
+  // empty domain [x0, x0]; their x control points do not matter.
+  const bool constant =
+      x0 == x1 && y0 == y1 && dydx0 == 0. && dydx1 == 0. && (mY.array() == y0).all();
+  if (!(x0 < x1) && !constant) {
+    std::ostringstream msg;
+    msg << "SmoothSegmentedFunction '" << name << "': expected x0 < x1, got x0 = " << x0
+        << ", x1 = " << x1;
+    throw Errors::RBDLInvalidParameterError(msg.str());
+  }
+  // The curve is the chain of the sections, from (x0, y0) to (x1, y1): each
+  // section starts where the previous one ends. Rounding in the construction
+  // of the control points is allowed for, relative to the curve's extent.
+  const Eigen::Index last = mX.cols() - 1;
+  const double tolerance_x = 1e-9 * (1. + mX.cwiseAbs().maxCoeff());
+  const double tolerance_y = 1e-9 * (1. + mY.cwiseAbs().maxCoeff());
+  auto expectEqual = [&name](const char* what, double expected, double got, double tolerance) {
+    if (std::fabs(expected - got) <= tolerance) return;
+    std::ostringstream msg;
+    msg << "SmoothSegmentedFunction '" << name << "': inconsistent control points: expected "
+        << what << " = " << expected << ", got " << got;
+    throw Errors::RBDLInvalidParameterError(msg.str());
+  };
+  if (!constant) {
+    expectEqual("the first x control point (x0)", x0, mX(0, 0), tolerance_x);
+    expectEqual("the last x control point (x1)", x1, mX(5, last), tolerance_x);
+  }
+  expectEqual("the first y control point (y0)", y0, mY(0, 0), tolerance_y);
+  expectEqual("the last y control point (y1)", y1, mY(5, last), tolerance_y);
+  for (Eigen::Index c = 0; c < last; ++c) {
+    if (!constant)
+      expectEqual("the start x of a section (the end x of the previous one)", mX(5, c),
+                  mX(0, c + 1), tolerance_x);
+    expectEqual("the start y of a section (the end y of the previous one)", mY(5, c), mY(0, c + 1),
+                tolerance_y);
+  }
   _mXVec.clear();
   _mYVec.clear();
   for (Eigen::Index c = 0; c < mX.cols(); ++c) {

@@ -127,6 +127,10 @@ double blend(const Geometry::SmoothSegmentedFunction& f, double x, double lambda
   return (1. - lambda) * f.calcValue(x) + lambda * lambda_max;
 }
 
+/// Activations may leave [0, 1] by this much: interior-point optimisers
+/// (Ipopt relaxes bounds by 1e-8) evaluate just outside their bounds.
+constexpr double kActivationTolerance = 1e-6;
+
 [[noreturn]] void fail(const std::string& muscle, const std::string& what) {
   throw Errors::RBDLInvalidParameterError("Millard2016TorqueMuscle '" + muscle + "': " + what);
 }
@@ -399,6 +403,11 @@ void Millard2016TorqueMuscle::updTorqueMuscleInfo(double a, double q, double qdo
         << a;
     fail(mMuscleName, msg.str());
   }
+  if (a < -kActivationTolerance || a > 1. + kActivationTolerance) {
+    std::ostringstream msg;
+    msg << "expected an activation in [0, 1], got " << a;
+    fail(mMuscleName, msg.str());
+  }
   const double theta = calcFiberAngle(q), omega = calcFiberAngularVelocity(qdot);
   const double w = omega / mOmegaMax;
   const double sA = mTaAngleScaling, thetaStar = mAngleAtOneNormActiveTorque;
@@ -487,6 +496,11 @@ void Millard2016TorqueMuscle::calcTorqueMuscleInfo(
 
 void Millard2016TorqueMuscle::calcActivation(double jointAngle, double jointAngularVelocity,
                                              double jointTorque, TorqueMuscleSummary& tms) const {
+  if (!std::isfinite(jointTorque)) {
+    std::ostringstream msg;
+    msg << "calcActivation: expected a finite joint torque, got " << jointTorque;
+    fail(mMuscleName, msg.str());
+  }
   TorqueMuscleInfo info;
   updTorqueMuscleInfo(0., jointAngle, jointAngularVelocity, info);
   tms.fiberAngle = info.fiberAngle;
@@ -506,6 +520,12 @@ void Millard2016TorqueMuscle::calcActivation(double jointAngle, double jointAngu
 
 double Millard2016TorqueMuscle::calcMaximumActiveIsometricTorqueScalingFactor(
     double jointAngle, double jointAngularVelocity, double activation, double jointTorque) const {
+  if (!std::isfinite(jointTorque)) {
+    std::ostringstream msg;
+    msg << "calcMaximumActiveIsometricTorqueScalingFactor: expected a finite joint torque, got "
+        << jointTorque;
+    fail(mMuscleName, msg.str());
+  }
   return jointTorque / calcJointTorque(jointAngle, jointAngularVelocity, activation);
 }
 

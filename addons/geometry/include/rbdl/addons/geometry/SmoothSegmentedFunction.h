@@ -23,7 +23,12 @@ class RBDL_ADDON_DLLAPI SmoothSegmentedFunction : public Function_<double> {
  public:
   /// An empty curve (every parameter NaN, name "NOT_YET_SET").
   SmoothSegmentedFunction();
-  /// A curve from the control points of its sections.
+  /// A curve from the control points of its sections. Throws
+  /// RBDLInvalidParameterError unless x0 < x1, the first and last control
+  /// points are (x0, y0) and (x1, y1) and each section starts where the
+  /// previous one ends (to within 1e-9 of the control points' magnitude).
+  /// The one exception is RBDL's constant curve on the empty domain x0 = x1
+  /// (all y equal y0, zero end slopes), whose x control points are free.
   /// @param mX 6 x n x control points of the n sections (one column per section)
   /// @param mY 6 x n y control points
   /// @param x0 start of the domain

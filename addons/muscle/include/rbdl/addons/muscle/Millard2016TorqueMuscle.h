@@ -266,9 +266,13 @@ class RBDL_ADDON_DLLAPI Millard2016TorqueMuscle {
                           double signOfJointAngleRelativeToDoxygenFigures,
                           double signOfJointTorqueToDoxygenFigures, const std::string& name);
 
-  /// Joint torque (N m) at joint angle (rad), angular velocity (rad/s) and activation.
+  /// Joint torque (N m) at joint angle (rad), angular velocity (rad/s) and
+  /// activation in [0, 1] (to within 1e-6, for optimisers that relax their
+  /// bounds). Throws RBDLInvalidParameterError for an activation outside it
+  /// or a non-finite argument.
   double calcJointTorque(double jointAngle, double jointAngularVelocity, double activation) const;
-  /// The activation that produces jointTorque (not clamped to [0, 1]).
+  /// The activation that produces jointTorque (N m, finite), not clamped to
+  /// [0, 1]: a torque beyond the muscle's strength gives an activation above 1.
   void calcActivation(double jointAngle, double jointAngularVelocity, double jointTorque,
                       TorqueMuscleSummary& updTorqueMuscleSummaryStruct) const;
   /// jointTorque / calcJointTorque(jointAngle, jointAngularVelocity, activation).
@@ -276,7 +280,8 @@ class RBDL_ADDON_DLLAPI Millard2016TorqueMuscle {
                                                        double jointAngularVelocity,
                                                        double activation, double jointTorque) const;
   /// Torque, its parts, curve values and analytic first derivatives at joint
-  /// angle (rad), angular velocity (rad/s) and activation.
+  /// angle (rad), angular velocity (rad/s) and activation (in [0, 1], as for
+  /// calcJointTorque).
   void calcTorqueMuscleInfo(double jointAngle, double jointAngularVelocity, double activation,
                             TorqueMuscleInfo& updTorqueMuscleInfoStruct) const;
 
