@@ -68,15 +68,22 @@ void ConstraintSet::appendRows(unsigned int rows, ConstraintType type,
 
 namespace {
 void checkNotBound(const ConstraintSet& cs, const char* function) {
-  if (cs.shares_constraints)
-    throw Errors::RBDLInvalidParameterError(
-        std::string("ConstraintSet::") + function +
-        ": this set shares its constraint objects with a Copy(); add every constraint before "
-        "copying");
   if (cs.bound)
     throw Errors::RBDLInvalidParameterError(
         std::string("ConstraintSet::") + function +
         ": the set is already bound; add constraints before Bind (or use Copy())");
+}
+/// Before the last group (held by `typed` and `all`) is extended: when a
+/// Copy() shares it, it is replaced in this set by a private copy, so that
+/// the other set keeps the rows it was made with.
+template <typename C>
+void unshareLastGroup(std::vector<std::shared_ptr<C> >& typed,
+                      std::vector<std::shared_ptr<Constraint> >& all) {
+  // This set holds the group twice (typed and all); more holders are copies.
+  if (typed.back().use_count() <= 2) return;
+  auto own = std::make_shared<C>(*typed.back());
+  typed.back() = own;
+  all.back() = own;
 }
 }  // namespace
 
@@ -95,6 +102,7 @@ unsigned int ConstraintSet::AddContactConstraint(unsigned int bodyId, const Vect
                                100. * std::numeric_limits<double>::epsilon() &&
                            contactConstraints.back()->getUserDefinedId() == userDefinedId;
   if (extend_last) {
+    unshareLastGroup(contactConstraints, constraints);
     contactConstraints.back()->appendNormalVector(worldNormal);
   } else {
     auto contact = std::make_shared<ContactConstraint>(bodyId, bodyPoint, worldNormal,
@@ -133,6 +141,7 @@ unsigned int ConstraintSet::AddLoopConstraint(
         sameFrame(last.getBodyFrames()[1], XSuccessor) && last.getUserDefinedId() == userDefinedId;
   }
   if (extend_last) {
+    unshareLastGroup(loopConstraints, constraints);
     loopConstraints.back()->appendConstraintAxis(constraintAxisInPredecessor);
   } else {
     auto loop = std::make_shared<LoopConstraint>(

@@ -619,18 +619,29 @@ TEST(ConstraintErrors, BadInputIsNamed) {
             }).find("SetActuationMap"),
             std::string::npos);
   EXPECT_NE(message([&] { s.cs.getGroupIndexByName("nope"); }).find("nope"), std::string::npos);
-  // A copy shares the constraint objects: no more constraints on either set.
+  // A copy shares the constraint objects; extending a shared group gives the
+  // extending set its own copy of the group and leaves the other set as it was.
   ConstraintSet original;
   original.AddContactConstraint(box, Vector3d(0.5, 0., 0.), Vector3d(0., 0., 1.));
-  ConstraintSet copy = original.Copy();
-  EXPECT_NE(message([&] {
-              copy.AddContactConstraint(box, Vector3d(0.5, 0., 0.), Vector3d(1., 0., 0.));
-            }).find("Copy()"),
-            std::string::npos);
-  EXPECT_NE(message([&] {
-              original.AddContactConstraint(box, Vector3d(0.5, 0., 0.), Vector3d(1., 0., 0.));
-            }).find("Copy()"),
-            std::string::npos);
+  const ConstraintSet& source = original;
+  ConstraintSet copy = source.Copy();
+  EXPECT_EQ(copy.contactConstraints[0], original.contactConstraints[0]);
+  copy.AddContactConstraint(box, Vector3d(0.5, 0., 0.), Vector3d(1., 0., 0.));
+  EXPECT_EQ(copy.size(), 2u);
+  EXPECT_EQ(copy.contactConstraints.size(), 1u);
+  EXPECT_EQ(copy.contactConstraints[0]->getConstraintSize(), 2u);
+  EXPECT_EQ(original.size(), 1u);
+  EXPECT_EQ(original.contactConstraints[0]->getConstraintSize(), 1u);
+  original.AddContactConstraint(box, Vector3d(0.5, 0., 0.), Vector3d(0., 1., 0.));
+  EXPECT_EQ(original.contactConstraints[0]->getConstraintSize(), 2u);
+  EXPECT_EQ(copy.contactConstraints[0]->getConstraintSize(), 2u);
+  EXPECT_NE(copy.contactConstraints[0], original.contactConstraints[0]);
+  ASSERT_TRUE(copy.Bind(s.model) && original.Bind(s.model));
+  MatrixNd G_copy, G_original;
+  CalcConstraintsJacobian(s.model, s.q, copy, G_copy);
+  CalcConstraintsJacobian(s.model, s.q, original, G_original);
+  EXPECT_EQ(G_copy.row(0), G_original.row(0));
+  EXPECT_NE(G_copy.row(1), G_original.row(1));
   // More rows than degrees of freedom: the null-space method reports it instead of reading out of
   // bounds.
   ConstraintSet too_many;

@@ -65,4 +65,38 @@ TEST(Threads, SharedModelWithDataPerThreadMatchesSerialRun) {
     }
 }
 
+TEST(Threads, CopyingOneSharedConstraintSetIsARead) {
+  // ConstraintSet::Copy() wrote to its source, a data race when threads copy
+  // one shared set (ThreadSanitizer reports it in the sanitizer stage).
+  TreeOptions options;
+  options.floating_base = true;
+  options.bodies = 5;
+  const Model model = randomTree(11, options);
+  const unsigned int body = static_cast<unsigned int>(model.mBodies.size()) - 1;
+  ConstraintSet shared;
+  shared.AddContactConstraint(body, Vector3d(0.1, 0., 0.), Vector3d(0., 0., 1.));
+  shared.AddContactConstraint(body, Vector3d(0.1, 0., 0.), Vector3d(1., 0., 0.));
+  shared.Bind(model);
+  const ConstraintSet& source = shared;
+  std::mt19937 rng(5);
+  const VectorNd q = randomQ(model, rng), v = randomVector(model.qdot_size, rng);
+  auto solve = [&](VectorNd& qdd) {
+    ConstraintSet mine = source.Copy();
+    mine.Bind(model);
+    Data data(model);
+    qdd.resize(model.qdot_size);
+    ForwardDynamicsConstraintsDirect(model, data, q, v, v, mine, qdd);
+  };
+  VectorNd serial;
+  solve(serial);
+  std::vector<VectorNd> results(4);
+  std::vector<std::thread> threads;
+  for (VectorNd& result : results)
+    threads.emplace_back([&solve, &result] { solve(result); });
+  for (std::thread& t : threads)
+    t.join();
+  for (const VectorNd& result : results)
+    EXPECT_EQ(result, serial);
+}
+
 }  // namespace

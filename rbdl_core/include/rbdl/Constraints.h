@@ -140,10 +140,11 @@ struct RBDL_DLLAPI ConstraintSet {
   unsigned int AddCustomConstraint(std::shared_ptr<Constraint> customConstraint);
 
   /// A copy that shares the constraint objects and must be bound again.
-  /// Neither set accepts further Add* calls afterwards (they would extend a
-  /// shared group behind the other set's back).
-  ConstraintSet Copy() {
-    shares_constraints = true;
+  /// Copying only reads this set, so threads may copy one shared set at
+  /// once. An Add* call that extends a group shared with a copy gives its
+  /// own set a private copy of the group first, so that the other set is
+  /// not changed behind its back.
+  ConstraintSet Copy() const {
     ConstraintSet copy(*this);
     copy.bound = false;
     return copy;
@@ -265,8 +266,6 @@ struct RBDL_DLLAPI ConstraintSet {
   /// Sinew: the model's dimensions at Bind, to detect a model changed since.
   unsigned int bound_qdot_size = 0;
   size_t bound_body_count = 0;  ///< Sinew: mBodies.size() of the model at Bind.
-  /// Sinew: true once Copy() shared the constraint objects with another set.
-  bool shares_constraints = false;
 
  private:
   Constraint* group(unsigned int groupIndex) const;
