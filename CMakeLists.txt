@@ -41,6 +41,7 @@ option(SINEW_BUILD_ADDON_MUSCLE "Build the geometry and muscle add-ons" ON)
 option(SINEW_MUSCLE_FITTING "Build the muscle fitting toolkit (needs NLopt)" ${NLopt_FOUND})
 option(SINEW_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
 option(SINEW_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+option(SINEW_SANITIZE_THREAD "Build everything with -fsanitize=thread (data races)" OFF)
 
 include(cmake/SinewWarnings.cmake)
 include(cmake/SinewInstall.cmake)
@@ -52,6 +53,14 @@ endif()
 if(SINEW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(SINEW_SANITIZE_THREAD)
+  if(SINEW_SANITIZE)
+    message(FATAL_ERROR "SINEW_SANITIZE_THREAD and SINEW_SANITIZE exclude each other: "
+                        "ThreadSanitizer cannot run with AddressSanitizer")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 if(PROJECT_IS_TOP_LEVEL)
@@ -106,4 +115,4 @@ add_subdirectory(docs)  # option SINEW_BUILD_DOCS (ON when doxygen is found, OFF
 sinew_install_package()
 
 message(STATUS "Sinew ${PROJECT_VERSION}: tests=${SINEW_BUILD_TESTS} benchmarks=${SINEW_BUILD_BENCHMARKS} "
-               "examples=${SINEW_BUILD_EXAMPLES} sanitize=${SINEW_SANITIZE} urdfreader=${SINEW_BUILD_ADDON_URDFREADER} muscle=${SINEW_BUILD_ADDON_MUSCLE}")
+               "examples=${SINEW_BUILD_EXAMPLES} sanitize=${SINEW_SANITIZE} sanitize_thread=${SINEW_SANITIZE_THREAD} urdfreader=${SINEW_BUILD_ADDON_URDFREADER} muscle=${SINEW_BUILD_ADDON_MUSCLE}")

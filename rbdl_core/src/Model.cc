@@ -226,6 +226,8 @@ unsigned int Model::AddBodyFixedJoint(const unsigned int parent_id,
   ++mFixedJointCount;
   previously_added_body_id = fbody_id;
   structure_revision = newStructureRevision();
+  // The Model's own Data keeps its layout (a fixed body adds no entries).
+  model_revision = structure_revision;
   Ic[fbody.mMovableParent] = I[fbody.mMovableParent];
   return fbody_id;
 }

@@ -408,6 +408,17 @@ TEST(DataOfAnotherModel, ModelsOwnStateFollowsAddBody) {
     ForwardDynamics(model, data, q, q, q, qdd_data);
     EXPECT_EQ(qdd, qdd_data);
   }
+  // A copy of the Model's own state taken right after AddBody, before any
+  // call sized it, is a Data of the model: it is sized on first use.
+  model.AppendBody(Xtrans(Vector3d(0., -1., 0.)), Joint(JointTypeRevoluteZ),
+                   Body(1., Vector3d(0., -0.5, 0.), Vector3d(1, 1, 1)));
+  const Model& shared = model;
+  Data copy = shared.internalData();
+  const VectorNd q = VectorNd::Constant(5, 0.1);
+  VectorNd qdd_copy(5), qdd(5);
+  ForwardDynamics(shared, copy, q, q, q, qdd_copy);
+  ForwardDynamics(model, q, q, q, qdd);
+  EXPECT_EQ(qdd, qdd_copy);
 }
 
 // ---- Non-finite arguments and overflowing results (issue 28, item 7).

@@ -47,16 +47,21 @@ struct DataTpl {
   /// Call it again after the model gains bodies.
   void resize(const Model& model);
   /// Appends the entries of the model's last movable body to the per-body
-  /// members (amortised O(1), so that building a model stays linear); the
-  /// DoF-sized members and model_revision are left for resize(). Used by
-  /// Model::AddBody on the Model's own Data.
+  /// members (amortised O(1), so that building a model stays linear) and
+  /// marks the Data as the model's; the DoF-sized members (d, u, S_base,
+  /// derivative_work) wait for resize(), which the algorithms call on first
+  /// use (see dof_members_sized). Used by Model::AddBody on its own Data.
   void appendBody(const Model& model);
 
   /// Sinew addition: Model::structure_revision of the model this Data was
-  /// sized for by resize() (0: never sized, e.g. default-constructed). Every
-  /// Data-form function compares it with the model's in O(1) and refuses a
-  /// Data of another model, or of the same model before it gained bodies.
+  /// made for (0: never sized, e.g. default-constructed). Every Data-form
+  /// function compares it with the model's in O(1) and refuses a Data of
+  /// another model, or of the same model before it gained bodies.
   std::uint64_t model_revision = 0;
+  /// Sinew addition: false while the DoF-sized members wait for resize()
+  /// (the Model's own Data after AddBody, or a copy of it); the algorithms
+  /// then size them once, on first use.
+  bool dof_members_sized = false;
 
   /// Spatial velocity of each body (body coordinates).
   std::vector<SpatialVector> v, a;

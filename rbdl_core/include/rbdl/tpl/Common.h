@@ -63,21 +63,17 @@ inline bool isModelOwnData(const Model& model, const DataTpl<T>& data) {
                                                 std::uint64_t data_revision,
                                                 std::size_t data_bodies);
 
-/// Checks in O(1) that `data` was sized for `model` as it is now (see
-/// DataTpl::model_revision). The Model's own Data, which AddBody leaves to be
-/// sized on first use, is sized here; any other Data that does not match
-/// raises RBDLDataMismatchError.
+/// Checks in O(1) that `data` was made for `model` as it is now (see
+/// DataTpl::model_revision), raising RBDLDataMismatchError otherwise. A Data
+/// of the model whose DoF-sized members wait for resize() (the Model's own
+/// Data after AddBody, or a copy of it) is sized here, once.
 template <typename T>
 inline void checkData(const char* function, const Model& model, DataTpl<T>& data) {
-  if (data.model_revision == model.structure_revision && data.v.size() == model.mBodies.size())
-    return;
-  if constexpr (std::is_same<T, double>::value) {
-    if (isModelOwnData(model, data)) {
-      data.resize(model);
-      return;
-    }
-  }
-  throwDataMismatch(function, model, data.model_revision, data.v.size());
+  const bool of_model =
+      data.model_revision == model.structure_revision && data.v.size() == model.mBodies.size();
+  if (of_model && data.dof_members_sized) return;
+  if (!of_model) throwDataMismatch(function, model, data.model_revision, data.v.size());
+  data.resize(model);
 }
 
 /// Q "plus" a joint-velocity step delta (size qdot_size): coordinates add,
@@ -139,15 +135,21 @@ inline bool allFiniteEntries(const Eigen::MatrixBase<Derived>& v) {
   }
 }
 
+/// Index of the first entry of v that is infinite or NaN, -1 if there is none.
+template <typename Derived>
+inline Eigen::Index firstNonFiniteEntry(const Eigen::MatrixBase<Derived>& v) {
+  if (allFiniteEntries(v)) return -1;
+  for (Eigen::Index k = 0; k < v.size(); ++k)
+    if (!std::isfinite(scalarValue(v.coeff(k)))) return k;
+  return -1;
+}
+
 /// Checks that every entry of a vector argument (a point, ...) is finite.
 template <typename Derived>
 inline void checkFinite(const char* function, const char* argument,
                         const Eigen::MatrixBase<Derived>& v) {
-  if (allFiniteEntries(v)) return;
-  for (Eigen::Index k = 0; k < v.size(); ++k) {
-    const double value = scalarValue(v.coeff(k));
-    if (!std::isfinite(value)) throwNonFinite(function, argument, static_cast<long>(k), value);
-  }
+  const Eigen::Index k = firstNonFiniteEntry(v);
+  if (k >= 0) throwNonFinite(function, argument, static_cast<long>(k), scalarValue(v.coeff(k)));
 }
 
 /// Checks the size of a vector argument and that all its entries are finite.
@@ -169,11 +171,8 @@ inline void checkGravity(const char* function, const Model& model) {
 template <typename Derived>
 inline void checkResult(const char* function, const char* result,
                         const Eigen::MatrixBase<Derived>& v) {
-  if (allFiniteEntries(v)) return;
-  for (Eigen::Index k = 0; k < v.size(); ++k) {
-    const double value = scalarValue(v.coeff(k));
-    if (!std::isfinite(value)) throwNonFiniteResult(function, result, static_cast<long>(k), value);
-  }
+  const Eigen::Index k = firstNonFiniteEntry(v);
+  if (k >= 0) throwNonFiniteResult(function, result, static_cast<long>(k), scalarValue(v.coeff(k)));
 }
 
 template <typename Derived>

@@ -77,6 +77,7 @@ void DataTpl<T>::resize(const Model& model) {
   for (size_t i = 1; i < n; ++i)
     Internal::initBodyEntries(model, *this, i);
   model_revision = model.structure_revision;
+  dof_members_sized = true;
 }
 
 template <typename T>
@@ -100,6 +101,8 @@ void DataTpl<T>::appendBody(const Model& model) {
   derivative_work.Tc.resize(i + 1, Matrix3::Zero());
   derivative_work.pc.resize(i + 1, Vector3::Zero());
   Internal::initBodyEntries(model, *this, i);
+  model_revision = model.structure_revision;
+  dof_members_sized = false;
 }
 
 namespace Internal {
