@@ -6,7 +6,7 @@ sinew_target_warnings(sinew-bench-core)
 if(SINEW_BUILD_ADDON_URDFREADER)
   target_link_libraries(sinew-bench-core PRIVATE Sinew::urdfreader)
   target_compile_definitions(sinew-bench-core PRIVATE SINEW_BENCH_URDF
-    SINEW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    SINEW_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
 # Building models (AddBody and URDF chains up to 10,000 bodies): time per body.
 if(SINEW_BUILD_ADDON_URDFREADER)
@@ -36,7 +36,7 @@ if(SINEW_BUILD_ADDON_URDFREADER AND SINEW_VALGRIND_INCLUDE_DIR)
   target_link_libraries(sinew-callgrind-driver PRIVATE Sinew::core Sinew::urdfreader)
   target_include_directories(sinew-callgrind-driver SYSTEM PRIVATE ${SINEW_VALGRIND_INCLUDE_DIR})
   sinew_target_warnings(sinew-callgrind-driver)
-  set(_sinew_models ${PROJECT_SOURCE_DIR}/../shared/models)
+  set(_sinew_models ${PROJECT_SOURCE_DIR}/data/models)
   if(BUILD_TESTING AND SINEW_VALGRIND AND NOT SINEW_SANITIZE AND EXISTS ${_sinew_models}/panda.urdf)
     add_test(NAME callgrind_counts
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/callgrind-counts

@@ -4,8 +4,8 @@
 // human, each over 1000 seeded random states; then the cost of the argument
 // checks as a ratio against unchecked ABA measured in the same run, and the
 // time of the RBDL form (state inside the Model) over the Data form.
-// With the URDF reader built, also on the shared robot models (urdf:panda,
-// urdf:planar_human12, urdf:solo12, urdf:anymal_c), as ../shared/README.md.
+// With the URDF reader built, also on the shipped robot models (urdf:panda,
+// urdf:planar_human12, urdf:solo12, urdf:anymal_c) of data/models.
 //   sinew-bench-core [--benchmark_filter=...] [--benchmark_repetitions=...]
 #include <benchmark/benchmark.h>
 #include <rbdl/rbdl.h>
@@ -56,7 +56,7 @@ Model generatedModel(int dof, bool tree) {
 /// The shared robot models as the reference figures use them: panda with its
 /// finger joints locked (nv 7), the quadrupeds with a floating base.
 bool loadSharedModel(const std::string& name, Model& model) {
-  const std::string path = std::string(SINEW_SHARED_DIR) + "/models/" + name + ".urdf";
+  const std::string path = std::string(SINEW_DATA_DIR) + "/models/" + name + ".urdf";
   std::ifstream file(path);
   if (!file) return false;
   std::ostringstream text;
@@ -402,8 +402,8 @@ void reportRbdlFormOverhead() {
   }
 }
 
-/// ABA, RNEA and CRBA timed as the peers' reference figures of
-/// ../shared/README.md were: thread CPU time per call of one sweep over the
+/// ABA, RNEA and CRBA timed as the peers' reference figures (the project's
+/// reference material) were: thread CPU time per call of one sweep over the
 /// 1000 seeded states, median of 15 sweeps, best of 10 rounds; printed next
 /// to those figures (ns) with the ratio to the faster peer.
 void reportPeerMethodTimes() {

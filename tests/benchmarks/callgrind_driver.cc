@@ -7,7 +7,7 @@
 // algorithm: ABA, RNEA, CRBA, RNEADerivatives, ABADerivatives (Data form) or
 // ABA-rbdl, RNEA-rbdl, CRBA-rbdl (RBDL form, state inside the Model), or ABA-unchecked (ABA
 // without its argument checks, for their cost). --lock-prismatic turns every
-// prismatic joint into a fixed one (the panda's fingers, as in ../shared/README.md).
+// prismatic joint into a fixed one (the panda's fingers, as the reference figures do).
 #include <rbdl/addons/urdfreader/urdfreader.h>
 #include <rbdl/rbdl.h>
 #include <rbdl/tpl/DynamicsTpl.h>
