@@ -1,4 +1,4 @@
-# Benchmarks (Google Benchmark); not run by ctest. See the README's performance section.
+# Benchmarks (Google Benchmark); not run by ctest. See docs/performance.md.
 add_executable(sinew-bench-core bench_core.cc)
 target_link_libraries(sinew-bench-core PRIVATE Sinew::core benchmark::benchmark)
 target_include_directories(sinew-bench-core PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
@@ -7,6 +7,13 @@ if(SINEW_BUILD_ADDON_URDFREADER)
   target_link_libraries(sinew-bench-core PRIVATE Sinew::urdfreader)
   target_compile_definitions(sinew-bench-core PRIVATE SINEW_BENCH_URDF
     SINEW_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endif()
+# Building models (AddBody and URDF chains up to 10,000 bodies): time per body.
+if(SINEW_BUILD_ADDON_URDFREADER)
+  add_executable(sinew-bench-build bench_build.cc)
+  target_link_libraries(sinew-bench-build PRIVATE Sinew::core Sinew::urdfreader
+    benchmark::benchmark)
+  sinew_target_warnings(sinew-bench-build)
 endif()
 if(SINEW_BUILD_ADDON_MUSCLE)
   add_executable(sinew-bench-muscle bench_muscle.cc)
@@ -19,7 +26,7 @@ if(TARGET sinew_lift)
   sinew_target_warnings(sinew-bench-lift)
 endif()
 
-# Instruction counts under callgrind (tests/benchmarks/callgrind-counts, see the README's
+# Instruction counts under callgrind (tests/benchmarks/callgrind-counts, see docs/performance.md's
 # performance section). ctest runs the script on one model with few calls so that it keeps
 # working; the full table is `callgrind-counts --driver <build>/bin/sinew-callgrind-driver`.
 find_path(SINEW_VALGRIND_INCLUDE_DIR valgrind/callgrind.h)

@@ -2,6 +2,9 @@
 // message that names the argument and the expected and actual values.
 #include <rbdl/tpl/Common.h>
 
+#include <functional>
+#include <limits>
+
 #include "test_helpers.h"
 
 using namespace sinew_test;
@@ -224,6 +227,255 @@ TEST(BadModel, KinematicsLevelsNeedTheirPredecessors) {
   EXPECT_ERROR(SparseFactorizeLTL(model, L), Errors::RBDLSizeMismatchError, "SparseFactorizeLTL");
   EXPECT_ERROR(SparseMultiplyHx(model, L), Errors::RBDLMissingImplementationError,
                "SparseMultiplyHx");
+}
+
+// ---- A Data must belong to the model it is used with (issue 28, item 1).
+
+/// A chain of n revolute bodies, each 1 m below its parent.
+Model revoluteChain(unsigned int n) {
+  Model model;
+  const Body body(1., Vector3d(0., -0.5, 0.), Vector3d(0.1, 0.01, 0.1));
+  for (unsigned int i = 0; i < n; ++i)
+    model.AppendBody(Xtrans(Vector3d(0., i == 0 ? 0. : -1., 0.)), Joint(JointTypeRevoluteZ), body,
+                     "link" + std::to_string(i + 1));
+  return model;
+}
+
+/// Every Data-form entry point, called with `data` on `model` (a chain of
+/// at least two bodies); each must raise RBDLDataMismatchError naming itself.
+void expectEveryEntryPointRejects(const Model& model, Data& data, const std::string& detail) {
+  const unsigned int n = model.qdot_size;
+  const VectorNd q = VectorNd::Constant(n, 0.1), v = VectorNd::Constant(n, 0.2);
+  VectorNd out(n);
+  MatrixNd H = MatrixNd::Zero(n, n), G3(3, n), G6(6, n), A(n, n), B(n, n), C(n, n);
+  const Vector3d p(0.1, 0.2, 0.3);
+  const unsigned int body = 2;
+  ConstraintSet cs;
+  cs.AddContactConstraint(body, p, Vector3d(0., 1., 0.));
+  cs.Bind(model);
+  ConstraintDerivatives derivatives;
+  const VectorNd lambda = VectorNd::Zero(1);
+  std::vector<unsigned int> bodies;
+  std::vector<SpatialTransform> frames;
+  std::vector<SpatialVector> forces;
+  MatrixNd Gc(1, n);
+  VectorNd err(1);
+  ContactConstraint& contact = *cs.contactConstraints[0];
+  const std::vector<std::pair<std::string, std::function<void()> > > calls = {
+      {"UpdateKinematicsCustom", [&] { UpdateKinematics(model, data, q, v, v); }},
+      {"UpdateKinematicsCustom", [&] { UpdateKinematicsCustom<double>(model, data, &q, 0, 0); }},
+      {"UpdateKinematicsFromBody",
+       [&] { UpdateKinematicsFromBody<double>(model, data, 1, &q, 0, 0); }},
+      {"CalcBodyToBaseCoordinates",
+       [&] { CalcBodyToBaseCoordinates(model, data, q, body, p, false); }},
+      {"CalcBaseToBodyCoordinates",
+       [&] { CalcBaseToBodyCoordinates(model, data, q, body, p, false); }},
+      {"CalcBodyWorldOrientation", [&] { CalcBodyWorldOrientation(model, data, q, body, false); }},
+      {"CalcPointJacobian", [&] { CalcPointJacobian(model, data, q, body, p, G3, false); }},
+      {"CalcPointJacobian6D", [&] { CalcPointJacobian6D(model, data, q, body, p, G6, false); }},
+      {"CalcBodySpatialJacobian",
+       [&] { CalcBodySpatialJacobian(model, data, q, body, G6, false); }},
+      {"CalcPointVelocity6D", [&] { CalcPointVelocity(model, data, q, v, body, p, false); }},
+      {"CalcPointAcceleration6D",
+       [&] { CalcPointAcceleration(model, data, q, v, v, body, p, false); }},
+      {"InverseDynamics", [&] { InverseDynamics(model, data, q, v, v, out); }},
+      {"NonlinearEffects", [&] { NonlinearEffects(model, data, q, v, out); }},
+      {"CompositeRigidBodyAlgorithm", [&] { CompositeRigidBodyAlgorithm(model, data, q, H); }},
+      {"ForwardDynamics", [&] { ForwardDynamics(model, data, q, v, v, out); }},
+      {"CalcMInvTimesTau", [&] { CalcMInvTimesTau(model, data, q, v, out); }},
+      {"ForwardDynamicsLagrangian",
+       [&] {
+         ForwardDynamicsLagrangian(model, data, q, v, v, out, Math::LinearSolverPartialPivLU,
+                                   nullptr, nullptr, nullptr);
+       }},
+      {"jcalc", [&] { jcalc(model, data, body, q, v); }},
+      {"jcalc_X_lambda_S", [&] { jcalc_X_lambda_S(model, data, body, q); }},
+      {"InverseDynamicsDerivatives",
+       [&] { InverseDynamicsDerivatives(model, data, q, v, v, A, B); }},
+      {"ForwardDynamicsDerivatives",
+       [&] { ForwardDynamicsDerivatives(model, data, q, v, v, out, A, B, C); }},
+      {"CalcPointAccelerationDerivatives",
+       [&] { CalcPointAccelerationDerivatives(model, data, q, v, v, body, p, A, B, C); }},
+      {"CalcPointAcceleration6DDerivatives",
+       [&] { CalcPointAcceleration6DDerivatives(model, data, q, v, v, body, p, A, B, C); }},
+      {"CalcPointJacobian6DTransposeDerivative",
+       [&] {
+         CalcPointJacobian6DTransposeDerivative(model, data, q, body, p, SpatialVector::Ones(),
+                                                nullptr, A);
+       }},
+      {"CalcConstraintsPositionError",
+       [&] { CalcConstraintsPositionError(model, data, q, cs, err); }},
+      {"CalcConstraintsJacobian", [&] { CalcConstraintsJacobian(model, data, q, cs, Gc); }},
+      {"CalcConstraintsVelocityError",
+       [&] { CalcConstraintsVelocityError(model, data, q, v, cs, err); }},
+      {"CalcConstrainedSystemVariables",
+       [&] { CalcConstrainedSystemVariables(model, data, q, v, v, cs); }},
+      {"CalcConstrainedSystemVariables",
+       [&] { ForwardDynamicsConstraintsDirect(model, data, q, v, v, cs, out); }},
+      {"CalcConstrainedSystemVariables",
+       [&] { ForwardDynamicsConstraintsRangeSpaceSparse(model, data, q, v, v, cs, out); }},
+      {"CalcConstrainedSystemVariables",
+       [&] { ForwardDynamicsConstraintsNullSpace(model, data, q, v, v, cs, out); }},
+      {"ForwardDynamicsContactsKokkevis",
+       [&] { ForwardDynamicsContactsKokkevis(model, data, q, v, v, cs, out); }},
+      {"CalcConstraintsDerivatives",
+       [&] { CalcConstraintsDerivatives(model, data, q, v, v, lambda, cs, derivatives); }},
+      {"ContactConstraint::calcConstraintJacobianData",
+       [&] { contact.calcConstraintJacobianData(model, data, 0., q, v, Gc, cs.cache, false); }},
+      {"ContactConstraint::calcGammaData",
+       [&] { contact.calcGammaData(model, data, 0., q, v, Gc, err, cs.cache, false); }},
+      {"ContactConstraint::calcPositionErrorData",
+       [&] { contact.calcPositionErrorData(model, data, 0., q, err, cs.cache, false); }},
+      {"ContactConstraint::calcVelocityErrorData",
+       [&] { contact.calcVelocityErrorData(model, data, 0., q, v, Gc, err, cs.cache, false); }},
+      {"ContactConstraint::calcConstraintForcesData",
+       [&] {
+         contact.calcConstraintForcesData(model, data, 0., q, v, Gc, lambda, bodies, frames, forces,
+                                          cs.cache, false, false);
+       }},
+  };
+  for (const auto& call : calls)
+    EXPECT_ERROR(call.second(), Errors::RBDLDataMismatchError, call.first + ": expected a Data",
+                 detail);
+}
+
+TEST(DataOfAnotherModel, DataOfASmallerModelIsRejectedEverywhere) {
+  const Model chain3 = revoluteChain(3), chain10 = revoluteChain(10);
+  Data data(chain3);
+  expectEveryEntryPointRejects(chain10, data, "a Data sized for 4 bodies");
+}
+
+TEST(DataOfAnotherModel, DataOfALargerModelIsRejectedEverywhere) {
+  const Model chain3 = revoluteChain(3), chain10 = revoluteChain(10);
+  Data data(chain10);
+  expectEveryEntryPointRejects(chain3, data, "a Data sized for 11 bodies");
+}
+
+TEST(DataOfAnotherModel, DefaultConstructedDataIsRejectedEverywhere) {
+  const Model chain = revoluteChain(3);
+  Data data;
+  expectEveryEntryPointRejects(chain, data, "never sized (default-constructed)");
+}
+
+TEST(DataOfAnotherModel, DataMadeBeforeAddBodyIsRejectedEverywhere) {
+  Model chain = revoluteChain(3);
+  Data data(chain);
+  chain.AppendBody(Xtrans(Vector3d(0., -1., 0.)), Joint(JointTypeRevoluteZ),
+                   Body(1., Vector3d(0., -0.5, 0.), Vector3d(0.1, 0.01, 0.1)), "link4");
+  expectEveryEntryPointRejects(chain, data, "a Data sized for 4 bodies");
+  // A fixed body changes no size, but the model changed: the Data is refused too.
+  Data grown(chain);
+  chain.AddBody(4, Xtrans(Vector3d(0., -1., 0.)), Joint(JointTypeFixed), Body(), "tip");
+  expectEveryEntryPointRejects(chain, grown, "for this model before it changed");
+  grown.resize(chain);
+  VectorNd q = VectorNd::Zero(4), out(4);
+  EXPECT_NO_THROW(ForwardDynamics(chain, grown, q, q, q, out));
+}
+
+TEST(DataOfAnotherModel, DataOfAStructurallyEqualModelBuiltSeparatelyIsRejected) {
+  const Model first = revoluteChain(3), second = revoluteChain(3);
+  Data data(first);
+  expectEveryEntryPointRejects(second, data, "for another model");
+}
+
+TEST(DataOfAnotherModel, DataServesACopyOfItsModel) {
+  const Model original = revoluteChain(3);
+  Data data(original);
+  const Model copy = original;
+  const VectorNd q = VectorNd::Constant(3, 0.3);
+  VectorNd from_original(3), from_copy(3);
+  ForwardDynamics(original, data, q, q, q, from_original);
+  ForwardDynamics(copy, data, q, q, q, from_copy);
+  EXPECT_EQ(from_original, from_copy);
+}
+
+TEST(DataOfAnotherModel, ModelsOwnStateFollowsAddBody) {
+  // RBDL-style calls on the Model keep working while the model grows, and its
+  // per-body members can be read right after AddBody, as in RBDL.
+  Model model;
+  for (unsigned int n = 1; n <= 4; ++n) {
+    const unsigned int id =
+        model.AppendBody(Xtrans(Vector3d(0., n == 1 ? 0. : -1., 0.)), Joint(JointTypeRevoluteZ),
+                         Body(1., Vector3d(0., -0.5, 0.), Vector3d(1, 1, 1)));
+    ASSERT_EQ(model.X_base.size(), model.mBodies.size());
+    EXPECT_EQ(model.S[id], SpatialVector(0., 0., 1., 0., 0., 0.));
+    const VectorNd q = VectorNd::Constant(n, 0.1);
+    VectorNd qdd(n);
+    ForwardDynamics(model, q, q, q, qdd);
+    EXPECT_TRUE(qdd.allFinite());
+    Data data(model);
+    VectorNd qdd_data(n);
+    ForwardDynamics(model, data, q, q, q, qdd_data);
+    EXPECT_EQ(qdd, qdd_data);
+  }
+  // A copy of the Model's own state taken right after AddBody, before any
+  // call sized it, is a Data of the model: it is sized on first use.
+  model.AppendBody(Xtrans(Vector3d(0., -1., 0.)), Joint(JointTypeRevoluteZ),
+                   Body(1., Vector3d(0., -0.5, 0.), Vector3d(1, 1, 1)));
+  const Model& shared = model;
+  Data copy = shared.internalData();
+  const VectorNd q = VectorNd::Constant(5, 0.1);
+  VectorNd qdd_copy(5), qdd(5);
+  ForwardDynamics(shared, copy, q, q, q, qdd_copy);
+  ForwardDynamics(model, q, q, q, qdd);
+  EXPECT_EQ(qdd, qdd_copy);
+}
+
+// ---- Non-finite arguments and overflowing results (issue 28, item 7).
+
+TEST(NonFinite, PointsGravityAndOverflowAreRefused) {
+  Model model = revoluteChain(3);
+  const VectorNd q = VectorNd::Constant(3, 0.1);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  MatrixNd G3 = MatrixNd::Zero(3, 3), G6 = MatrixNd::Zero(6, 3);
+  const Vector3d nan_point(0., nan, 0.), inf_point(inf, 0., 0.);
+  // A NaN point gave an all-NaN Jacobian, an infinite one an infinite position.
+  EXPECT_ERROR(CalcPointJacobian(model, q, 2, nan_point, G3), Errors::RBDLInvalidParameterError,
+               "CalcPointJacobian", "point_position[1] is nan");
+  EXPECT_ERROR(CalcPointJacobian6D(model, q, 2, nan_point, G6), Errors::RBDLInvalidParameterError,
+               "CalcPointJacobian6D", "point_position[1]");
+  EXPECT_ERROR(CalcBodyToBaseCoordinates(model, q, 2, inf_point), Errors::RBDLInvalidParameterError,
+               "CalcBodyToBaseCoordinates", "body_point_position[0] is inf");
+  EXPECT_ERROR(CalcBaseToBodyCoordinates(model, q, 2, inf_point), Errors::RBDLInvalidParameterError,
+               "CalcBaseToBodyCoordinates", "base_point_position[0]");
+  EXPECT_ERROR(CalcPointVelocity(model, q, q, 2, nan_point), Errors::RBDLInvalidParameterError,
+               "CalcPointVelocity6D", "point_position");
+  EXPECT_ERROR(CalcPointAcceleration(model, q, q, q, 2, nan_point),
+               Errors::RBDLInvalidParameterError, "CalcPointAcceleration6D", "point_position");
+  Data data(model);
+  MatrixNd A, B, C;
+  EXPECT_ERROR(CalcPointAccelerationDerivatives(model, data, q, q, q, 2, nan_point, A, B, C),
+               Errors::RBDLInvalidParameterError, "CalcPointAccelerationDerivatives",
+               "point_position");
+  EXPECT_ERROR(CalcPointJacobian6DTransposeDerivative(model, data, q, 2, inf_point,
+                                                      SpatialVector::Ones(), nullptr, A),
+               Errors::RBDLInvalidParameterError, "point_position");
+  // NaN gravity gave NaN torques and accelerations.
+  VectorNd out(3);
+  model.gravity = Vector3d(0., nan, 0.);
+  EXPECT_ERROR(ForwardDynamics(model, q, q, q, out), Errors::RBDLInvalidParameterError,
+               "ForwardDynamics", "model.gravity[1] is nan");
+  EXPECT_ERROR(InverseDynamics(model, q, q, q, out), Errors::RBDLInvalidParameterError,
+               "InverseDynamics", "model.gravity");
+  EXPECT_ERROR(NonlinearEffects(model, q, q, out), Errors::RBDLInvalidParameterError,
+               "NonlinearEffects", "model.gravity");
+  EXPECT_ERROR(InverseDynamicsDerivatives(model, data, q, q, q, A, B),
+               Errors::RBDLInvalidParameterError, "InverseDynamicsDerivatives", "model.gravity");
+  model.gravity = Vector3d(0., -9.81, 0.);
+  // QDot = 1e200 is finite, but v x I v overflows: NaN came out.
+  const VectorNd huge = VectorNd::Constant(3, 1e200);
+  EXPECT_ERROR(ForwardDynamics(model, q, huge, q, out), Errors::RBDLInvalidParameterError,
+               "ForwardDynamics", "the result QDDot[", "overflows");
+  EXPECT_ERROR(InverseDynamics(model, q, huge, q, out), Errors::RBDLInvalidParameterError,
+               "InverseDynamics", "the result Tau[");
+  EXPECT_ERROR(NonlinearEffects(model, q, huge, out), Errors::RBDLInvalidParameterError,
+               "NonlinearEffects", "the result Tau[");
+  EXPECT_ERROR(CalcMInvTimesTau(model, q, VectorNd::Constant(3, 1e308), out),
+               Errors::RBDLInvalidParameterError, "CalcMInvTimesTau", "the result QDDot[");
+  // Ordinary values still pass.
+  EXPECT_NO_THROW(ForwardDynamics(model, q, q, q, out));
+  EXPECT_TRUE(out.allFinite());
 }
 
 }  // namespace

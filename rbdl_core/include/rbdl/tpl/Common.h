@@ -59,6 +59,23 @@ inline bool isModelOwnData(const Model& model, const DataTpl<T>& data) {
   }
 }
 
+[[noreturn]] RBDL_DLLAPI void throwDataMismatch(const char* function, const Model& model,
+                                                std::uint64_t data_revision,
+                                                std::size_t data_bodies);
+
+/// Checks in O(1) that `data` was made for `model` as it is now (see
+/// DataTpl::model_revision), raising RBDLDataMismatchError otherwise. A Data
+/// of the model whose DoF-sized members wait for resize() (the Model's own
+/// Data after AddBody, or a copy of it) is sized here, once.
+template <typename T>
+inline void checkData(const char* function, const Model& model, DataTpl<T>& data) {
+  const bool of_model =
+      data.model_revision == model.structure_revision && data.v.size() == model.mBodies.size();
+  if (of_model && data.dof_members_sized) return;
+  if (!of_model) throwDataMismatch(function, model, data.model_revision, data.v.size());
+  data.resize(model);
+}
+
 /// Q "plus" a joint-velocity step delta (size qdot_size): coordinates add,
 /// spherical joints turn by the body-frame rotation vector (q <- q exp(delta)).
 RBDL_DLLAPI Math::VectorNd integrateJointStep(const Model& model, const Math::VectorNd& Q,
@@ -92,30 +109,70 @@ inline void checkVectorSize(const char* function, const char* argument,
     throwSizeMismatch(function, argument, v.rows(), v.cols(), expected, 1, expected_what);
 }
 
+[[noreturn]] RBDL_DLLAPI void throwNonFiniteResult(const char* function, const char* result,
+                                                   long index, double value);
+
+/// True when every entry of v is finite. A double is infinite or NaN when its
+/// 11 exponent bits are all ones, that is when exponent + 1 reaches 0x800.
+/// OR-ing exponent + 1 over all entries is one branch-free integer loop
+/// (which the compiler vectorizes); only when bit 0x800 is set does a caller
+/// search for the offending entry.
+template <typename Derived>
+inline bool allFiniteEntries(const Eigen::MatrixBase<Derived>& v) {
+  if constexpr (std::is_same<typename Derived::Scalar, double>::value) {
+    std::uint64_t exponents_plus_one = 0;
+    for (Eigen::Index k = 0; k < v.size(); ++k) {
+      const double value = v.coeff(k);
+      std::uint64_t bits;
+      std::memcpy(&bits, &value, sizeof bits);
+      exponents_plus_one |= ((bits >> 52) & 0x7ffu) + 1u;
+    }
+    return !(exponents_plus_one & 0x800u);
+  } else {
+    for (Eigen::Index k = 0; k < v.size(); ++k)
+      if (!std::isfinite(scalarValue(v.coeff(k)))) return false;
+    return true;
+  }
+}
+
+/// Index of the first entry of v that is infinite or NaN, -1 if there is none.
+template <typename Derived>
+inline Eigen::Index firstNonFiniteEntry(const Eigen::MatrixBase<Derived>& v) {
+  if (allFiniteEntries(v)) return -1;
+  for (Eigen::Index k = 0; k < v.size(); ++k)
+    if (!std::isfinite(scalarValue(v.coeff(k)))) return k;
+  return -1;
+}
+
+/// Checks that every entry of a vector argument (a point, ...) is finite.
+template <typename Derived>
+inline void checkFinite(const char* function, const char* argument,
+                        const Eigen::MatrixBase<Derived>& v) {
+  const Eigen::Index k = firstNonFiniteEntry(v);
+  if (k >= 0) throwNonFinite(function, argument, static_cast<long>(k), scalarValue(v.coeff(k)));
+}
+
 /// Checks the size of a vector argument and that all its entries are finite.
 template <typename Derived>
 inline void checkState(const char* function, const char* argument,
                        const Eigen::MatrixBase<Derived>& v, long expected,
                        const char* expected_what) {
   checkVectorSize(function, argument, v, expected, expected_what);
-  if constexpr (std::is_same<typename Derived::Scalar, double>::value) {
-    // A double is infinite or NaN when its 11 exponent bits are all ones, that
-    // is when exponent + 1 reaches 0x800. OR-ing exponent + 1 over all entries
-    // is one branch-free integer loop (which the compiler vectorizes); only
-    // when bit 0x800 is set is the offending entry searched for.
-    std::uint64_t exponents_plus_one = 0;
-    for (long k = 0; k < expected; ++k) {
-      const double value = v.coeff(k);
-      std::uint64_t bits;
-      std::memcpy(&bits, &value, sizeof bits);
-      exponents_plus_one |= ((bits >> 52) & 0x7ffu) + 1u;
-    }
-    if (!(exponents_plus_one & 0x800u)) return;
-  }
-  for (long k = 0; k < expected; ++k) {
-    const double value = scalarValue(v.coeff(k));
-    if (!std::isfinite(value)) throwNonFinite(function, argument, k, value);
-  }
+  checkFinite(function, argument, v);
+}
+
+/// Checks that model.gravity is finite (it is a public member, set freely).
+inline void checkGravity(const char* function, const Model& model) {
+  checkFinite(function, "model.gravity", model.gravity);
+}
+
+/// Checks that a result is finite: finite but huge inputs (QDot = 1e200)
+/// overflow in the products of the algorithms and would return NaN.
+template <typename Derived>
+inline void checkResult(const char* function, const char* result,
+                        const Eigen::MatrixBase<Derived>& v) {
+  const Eigen::Index k = firstNonFiniteEntry(v);
+  if (k >= 0) throwNonFiniteResult(function, result, static_cast<long>(k), scalarValue(v.coeff(k)));
 }
 
 template <typename Derived>
