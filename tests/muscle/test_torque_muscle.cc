@@ -278,7 +278,7 @@ TEST(Millard2016, BadInputIsNamed) {
             std::string::npos);
   // Activations outside [0, 1] gave torques beyond the muscle's strength
   // (89 N m at 1.5), a NaN torque a NaN activation (issue 28).
-  for (const double a : {1.5, -0.1, 1. + 1e-5})
+  for (const double a : {1.5, -0.1, 1.02})
     EXPECT_NE(message([&] {
                 m.calcJointTorque(0.5, 0., a);
               }).find("'hip': expected an activation in [0, 1], got"),
@@ -287,9 +287,11 @@ TEST(Millard2016, BadInputIsNamed) {
   TorqueMuscleInfo info;
   EXPECT_NE(message([&] { m.calcTorqueMuscleInfo(0.5, 0., 2., info); }).find("[0, 1]"),
             std::string::npos);
-  // The bounds an interior-point optimiser relaxes by 1e-8 still evaluate.
+  // The bounds an interior-point optimiser relaxes by 1e-8 still evaluate, and
+  // so do the activations of a converged SQP solution (the authors' -0.0052).
   EXPECT_NO_THROW(m.calcJointTorque(0.5, 0., 1. + 1e-8));
   EXPECT_NO_THROW(m.calcJointTorque(0.5, 0., -1e-8));
+  EXPECT_NO_THROW(m.calcJointTorque(0.5, 0., -0.0052));
   TorqueMuscleSummary summary;
   EXPECT_NE(message([&] {
               m.calcActivation(0.5, 0., std::nan(""), summary);

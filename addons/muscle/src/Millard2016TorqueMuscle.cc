@@ -127,9 +127,11 @@ double blend(const Geometry::SmoothSegmentedFunction& f, double x, double lambda
   return (1. - lambda) * f.calcValue(x) + lambda * lambda_max;
 }
 
-/// Activations may leave [0, 1] by this much: interior-point optimisers
-/// (Ipopt relaxes bounds by 1e-8) evaluate just outside their bounds.
-constexpr double kActivationTolerance = 1e-6;
+/// Activations may leave [0, 1] by this much: optimisers evaluate just outside
+/// their bounds (Ipopt relaxes them by 1e-8), and converged solutions of SQP
+/// methods hold them only to their QP's tolerance (the lift study's published
+/// MUSCOD-II solutions reach -0.0052), which must still evaluate as given.
+constexpr double kActivationTolerance = 1e-2;
 
 [[noreturn]] void fail(const std::string& muscle, const std::string& what) {
   throw Errors::RBDLInvalidParameterError("Millard2016TorqueMuscle '" + muscle + "': " + what);

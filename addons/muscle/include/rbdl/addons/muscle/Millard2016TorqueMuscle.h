@@ -267,8 +267,9 @@ class RBDL_ADDON_DLLAPI Millard2016TorqueMuscle {
                           double signOfJointTorqueToDoxygenFigures, const std::string& name);
 
   /// Joint torque (N m) at joint angle (rad), angular velocity (rad/s) and
-  /// activation in [0, 1] (to within 1e-6, for optimisers that relax their
-  /// bounds). Throws RBDLInvalidParameterError for an activation outside it
+  /// activation in [0, 1] (to within 0.01, for optimisers that relax their
+  /// bounds or hold them to a QP tolerance). Throws RBDLInvalidParameterError
+  /// for an activation outside it
   /// or a non-finite argument.
   double calcJointTorque(double jointAngle, double jointAngularVelocity, double activation) const;
   /// The activation that produces jointTorque (N m, finite), not clamped to
