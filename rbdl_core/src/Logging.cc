@@ -1,7 +1,5 @@
-// Sinew: the log buffer.
+// Sinew: the log buffer, at global scope as RBDL has it.
 #include "rbdl/Logging.h"
-
-namespace RigidBodyDynamics {
 
 std::ostringstream LogOutput;
 
@@ -9,5 +7,3 @@ void ClearLogOutput() {
   LogOutput.str("");
   LogOutput.clear();
 }
-
-}  // namespace RigidBodyDynamics

@@ -139,6 +139,12 @@ class Matrix4Tpl : public Eigen::Matrix<S, 4, 4> {
   Matrix4Tpl(const S& m00, const S& m01, const S& m02, const S& m03, const S& m10, const S& m11,
              const S& m12, const S& m13, const S& m20, const S& m21, const S& m22, const S& m23,
              const S& m30, const S& m31, const S& m32, const S& m33) {
+    set(m00, m01, m02, m03, m10, m11, m12, m13, m20, m21, m22, m23, m30, m31, m32, m33);
+  }
+  /// Assigns the entries, row by row.
+  void set(const S& m00, const S& m01, const S& m02, const S& m03, const S& m10, const S& m11,
+           const S& m12, const S& m13, const S& m20, const S& m21, const S& m22, const S& m23,
+           const S& m30, const S& m31, const S& m32, const S& m33) {
     (*this) << m00, m01, m02, m03, m10, m11, m12, m13, m20, m21, m22, m23, m30, m31, m32, m33;
   }
 };
@@ -159,6 +165,16 @@ class SpatialMatrixTpl : public Eigen::Matrix<S, 6, 6> {
                    const S& m41, const S& m42, const S& m43, const S& m44, const S& m45,
                    const S& m50, const S& m51, const S& m52, const S& m53, const S& m54,
                    const S& m55) {
+    set(m00, m01, m02, m03, m04, m05, m10, m11, m12, m13, m14, m15, m20, m21, m22, m23, m24, m25,
+        m30, m31, m32, m33, m34, m35, m40, m41, m42, m43, m44, m45, m50, m51, m52, m53, m54, m55);
+  }
+  /// Assigns the 36 entries, row by row, as RBDL's SpatialMatrix_t::set.
+  void set(const S& m00, const S& m01, const S& m02, const S& m03, const S& m04, const S& m05,
+           const S& m10, const S& m11, const S& m12, const S& m13, const S& m14, const S& m15,
+           const S& m20, const S& m21, const S& m22, const S& m23, const S& m24, const S& m25,
+           const S& m30, const S& m31, const S& m32, const S& m33, const S& m34, const S& m35,
+           const S& m40, const S& m41, const S& m42, const S& m43, const S& m44, const S& m45,
+           const S& m50, const S& m51, const S& m52, const S& m53, const S& m54, const S& m55) {
     (*this) << m00, m01, m02, m03, m04, m05, m10, m11, m12, m13, m14, m15, m20, m21, m22, m23, m24,
         m25, m30, m31, m32, m33, m34, m35, m40, m41, m42, m43, m44, m45, m50, m51, m52, m53, m54,
         m55;
