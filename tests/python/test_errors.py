@@ -82,8 +82,11 @@ def test_error_classes_of_library_errors():
     floating.AddBody(0, sinew.SpatialTransform(), sinew.Joint(sinew.JointTypeFloatingBase),
                      sinew.Body(1., [0., 0., 0.], np.eye(3)), "base")
     q = np.zeros(floating.q_size)
-    with pytest.raises(sinew.RBDLInvalidParameterError, match="quaternion.*norm 0"):
+    q[floating.q_size - 1] = 0.5  # w of the base's quaternion
+    with pytest.raises(sinew.RBDLInvalidParameterError, match="quaternion.*norm 0.5"):
         sinew.forward_dynamics(floating, q, np.zeros(6), np.zeros(6))
+    # As in RBDL, the exactly all-zero quaternion reads as the identity.
+    sinew.forward_dynamics(floating, np.zeros(floating.q_size), np.zeros(6), np.zeros(6))
 
 
 def test_wrong_dtypes_raise_type_error():

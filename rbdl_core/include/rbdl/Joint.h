@@ -180,8 +180,10 @@ extern template void jcalc_X_lambda_S<double>(const Model&, DataTpl<double>&, un
 /// @endcond
 
 /// A user-defined joint (RBDL's contract), added with Model::AddBodyCustomJoint.
-/// jcalc must set model.X_J[joint_id],
-/// model.v_J[joint_id], model.c_J[joint_id] and this->S; jcalc_X_lambda_S
+/// jcalc must set model.X_lambda[joint_id] (= X_J X_T, as RBDL 3.3's custom
+/// joints do) or, as older RBDL versions' joints do, model.X_J[joint_id]
+/// alone (the library then sets X_lambda = X_J X_T); and
+/// model.v_J[joint_id], model.c_J[joint_id] and this->S. jcalc_X_lambda_S
 /// must set model.X_lambda[joint_id] and this->S. The constructor sets
 /// mDoFCount, S (6 x mDoFCount) and d_u. Custom joints write into the Model,
 /// so they work with the RBDL-style functions (the Model's own state) and
@@ -190,8 +192,9 @@ struct RBDL_DLLAPI CustomJoint {
   /// A joint without degrees of freedom; the derived constructor sets them.
   CustomJoint() : mDoFCount(0) {}
   virtual ~CustomJoint() {}
-  /// Sets model.X_J[joint_id], model.v_J[joint_id], model.c_J[joint_id] and
-  /// S for the joint's entries of q and qdot (the library then sets X_lambda).
+  /// Sets model.X_lambda[joint_id] (or model.X_J[joint_id] only),
+  /// model.v_J[joint_id], model.c_J[joint_id] and S for the joint's entries
+  /// of q and qdot.
   virtual void jcalc(Model& model, unsigned int joint_id, const Math::VectorNd& q,
                      const Math::VectorNd& qdot) = 0;
   /// Sets model.X_lambda[joint_id] (= X_J X_T) and S for q.

@@ -135,7 +135,9 @@ inline void checkBodyId(const char* function, const Model& model, unsigned int b
 }
 
 /// Checks that the quaternion of every spherical joint in Q has unit norm
-/// (tolerance 1e-6).
+/// (tolerance 1e-6). An exactly all-zero quaternion is accepted: RBDL's
+/// programs pass Q = Zero(q_size) and RBDL's rotation formula turns
+/// (0, 0, 0, 0) into the identity, which QuaternionToMatrixTpl does too.
 template <typename T>
 inline void checkQuaternions(const char* function, const Model& model,
                              const Math::VectorNTpl<T>& Q) {
@@ -149,6 +151,7 @@ inline void checkQuaternions(const char* function, const Model& model,
     const double x = scalarValue(Q[qi]), y = scalarValue(Q[qi + 1]), z = scalarValue(Q[qi + 2]),
                  w = scalarValue(Q[model.multdof3_w_index[i]]);
     const double norm = std::sqrt(x * x + y * y + z * z + w * w);
+    if (x == 0. && y == 0. && z == 0. && w == 0.) continue;
     if (std::fabs(norm - 1.) > 1e-6) {
       std::ostringstream msg;
       msg << function << ": the quaternion of spherical joint " << i << " (body '"

@@ -5,6 +5,8 @@
 #ifndef RBDL_TPL_JOINT_H
 #define RBDL_TPL_JOINT_H
 
+#include <limits>
+
 #include "rbdl/tpl/Common.h"
 #include "rbdl/tpl/SinCos.h"
 
@@ -239,8 +241,21 @@ void jcalcImpl(const Model& model, DataTpl<T>& data, unsigned int i, const Math:
         CustomJoint* custom = model.mCustomJoints[joint.custom_joint_index];
         Model& mutable_model = const_cast<Model&>(model);
         if (qdot) {
+          // RBDL 3.3's Model has no X_J: its custom joints write X_lambda
+          // themselves, older ones write X_J and leave X_lambda to the
+          // library. A NaN marker in X_lambda tells which one this joint is.
+          Math::SpatialTransform& X_lambda = data.X_lambda[i];
+          X_lambda.E(0, 0) = X_lambda.r(0) = std::numeric_limits<double>::quiet_NaN();
           custom->jcalc(mutable_model, i, q, *qdot);
-          data.X_lambda[i] = data.X_J[i] * model.X_T[i];
+          const bool wrote_E = !std::isnan(X_lambda.E(0, 0)), wrote_r = !std::isnan(X_lambda.r(0));
+          if (wrote_E != wrote_r)
+            throw Errors::RBDLError("custom joint of body '" + model.GetBodyName(i) +
+                                    "': jcalc wrote only part of model.X_lambda; expected "
+                                    "X_lambda = X_J * X_T in full, or X_J alone");
+          if (wrote_E)
+            data.X_J[i] = X_lambda * model.X_T[i].inverse();
+          else
+            X_lambda = data.X_J[i] * model.X_T[i];
         } else {
           custom->jcalc_X_lambda_S(mutable_model, i, q);
         }
