@@ -582,25 +582,71 @@ void SolveConstrainedSystemRangeSpaceSparse(Model& model, MatrixNd& H, const Mat
   SparseSolveLx(cmodel, H, qddot);
 }
 
+namespace {
+
+/// The null-space solve for a rank-deficient G (redundant loop closures, as
+/// planar linkages with spatial loop constraints have): a rank-revealing QR
+/// of G^T gives Y (n x rank) spanning the range of G^T and Z (n x (n - rank))
+/// spanning the whole null space of G, so qddot is the unique constrained
+/// motion; lambda is a least-squares solution of G^T lambda = H qddot - c
+/// (redundant constraints do not determine it).
+void solveNullSpaceRankDeficient(const MatrixNd& H, const MatrixNd& G, const VectorNd& c,
+                                 const VectorNd& gamma, VectorNd& qddot, VectorNd& lambda,
+                                 MatrixNd& Y, MatrixNd& Z, VectorNd& qddot_y, VectorNd& qddot_z) {
+  const Eigen::Index n = H.rows();
+  Eigen::ColPivHouseholderQR<MatrixNd> qr(G.transpose());
+  qr.setThreshold(1e-13);  // as pivotsNonSingular: rows dependent up to round-off
+  const Eigen::Index rank = qr.rank();
+  const MatrixNd Q = qr.householderQ();
+  Y = Q.leftCols(rank);
+  Z = Q.rightCols(n - rank);
+  const MatrixNd GY = G * Y;  // full column rank
+  qddot_y = GY.colPivHouseholderQr().solve(gamma);
+  if (!solves(GY, qddot_y, gamma))
+    throw SingularConstraintSystem(
+        "SolveConstrainedSystemNullSpace: the constraint Jacobian is rank deficient and its "
+        "rows conflict");
+  const MatrixNd ZHZ = Z.transpose() * H * Z;
+  qddot_z = ZHZ.llt().solve(Z.transpose() * (c - H * Y * qddot_y));
+  qddot = Y * qddot_y + Z * qddot_z;
+  lambda = G.transpose().colPivHouseholderQr().solve(H * qddot - c);
+}
+
+}  // namespace
+
 void SolveConstrainedSystemNullSpace(MatrixNd& H, const MatrixNd& G, const VectorNd& c,
                                      const VectorNd& gamma, VectorNd& qddot, VectorNd& lambda,
                                      MatrixNd& Y, MatrixNd& Z, VectorNd& qddot_y, VectorNd& qddot_z,
                                      LinearSolver& linear_solver) {
   const Eigen::Index n = H.rows(), nc = G.rows();
-  if (nc > n)
-    throw SingularConstraintSystem(
-        "SolveConstrainedSystemNullSpace: more constraint rows than degrees of freedom");
+  // As RBDL, ColPivHouseholderQR (rank revealing) solves redundant systems;
+  // the solvers that need a regular matrix refuse them.
+  const bool rank_revealing = linear_solver == LinearSolverColPivHouseholderQR;
+  if (nc > n) {
+    if (!rank_revealing)
+      throw SingularConstraintSystem(
+          "SolveConstrainedSystemNullSpace: more constraint rows than degrees of freedom");
+    solveNullSpaceRankDeficient(H, G, c, gamma, qddot, lambda, Y, Z, qddot_y, qddot_z);
+    return;
+  }
   // A triangular system: LLT does not apply, LU does.
   const LinearSolver square_solver =
       linear_solver == LinearSolverLLT ? LinearSolverPartialPivLU : linear_solver;
   // G^T = Q [R; 0]: Y spans the range of G^T, Z its null space.
   const Eigen::HouseholderQR<MatrixNd> qr(G.transpose());
+  if (!pivotsNonSingular(qr.matrixQR().diagonal().head(nc))) {
+    if (!rank_revealing)
+      throw SingularConstraintSystem(
+          "SolveConstrainedSystemNullSpace: the constraint Jacobian is rank deficient");
+    solveNullSpaceRankDeficient(H, G, c, gamma, qddot, lambda, Y, Z, qddot_y, qddot_z);
+    return;
+  }
   const MatrixNd Q = qr.householderQ();
   Y = Q.leftCols(nc);
   Z = Q.rightCols(n - nc);
   const MatrixNd GY = G * Y;  // = R^T
   solveLinearSystem("SolveConstrainedSystemNullSpace", GY, gamma, qddot_y, square_solver);
-  if (!pivotsNonSingular(qr.matrixQR().diagonal().head(nc)) || !solves(GY, qddot_y, gamma))
+  if (!solves(GY, qddot_y, gamma))
     throw SingularConstraintSystem(
         "SolveConstrainedSystemNullSpace: the constraint Jacobian is rank deficient");
   const MatrixNd ZHZ = Z.transpose() * H * Z;

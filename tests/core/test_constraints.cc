@@ -212,6 +212,39 @@ double integrate(System& s, double seconds, double h) {
 
 // With consistent initial conditions and Baumgarte stabilisation, 10 s of
 // RK4 (h = 1 ms) keep the loop-closure position error below 1e-8 m.
+// RBDL's four-bar programs close the loop with spatial axes that the planar
+// linkage never violates: zero rows of G, a rank-deficient Jacobian. RBDL
+// solves it with the set's ColPivHouseholderQR, and so does the null-space
+// method: the same motion and generalized constraint force as the two-row loop.
+TEST(ConstrainedDynamics, NullSpaceSolvesRedundantLoopsAsRbdl) {
+  System s = fourBar(false);
+  const unsigned int rocker = s.model.GetBodyId("rocker");
+  const SpatialTransform ground = Xtrans(Vector3d(2., 0., 0.)), tip = Xtrans(Vector3d(1.5, 0., 0.));
+  VectorNd expected(3);
+  ForwardDynamicsConstraintsDirect(s.model, s.q, s.qd, s.tau, s.cs, expected);
+  const VectorNd expected_force = s.cs.G.transpose() * s.cs.force;
+  // Three rows (one of them zero) and five rows (more rows than dofs).
+  for (const std::vector<SpatialVector>& axes :
+       {std::vector<SpatialVector>{kTx, kTy, kTz},
+        std::vector<SpatialVector>{kTx, kRx, kTy, kRy, kTz}}) {
+    ConstraintSet redundant;
+    for (const SpatialVector& axis : axes)
+      redundant.AddLoopConstraint(0, rocker, ground, tip, axis, false, 0.05, "close");
+    redundant.Bind(s.model);
+    VectorNd qdd(3);
+    ForwardDynamicsConstraintsNullSpace(s.model, s.q, s.qd, s.tau, redundant, qdd);
+    EXPECT_TRUE(Near(qdd, expected, 1e-9)) << axes.size() << " rows";
+    EXPECT_TRUE(Near(redundant.G.transpose() * redundant.force, expected_force, 1e-8))
+        << axes.size() << " rows";
+    ForwardDynamicsConstraintsDirect(s.model, s.q, s.qd, s.tau, redundant, qdd);
+    EXPECT_TRUE(Near(qdd, expected, 1e-9)) << axes.size() << " rows";
+    // The solvers that need a regular matrix still refuse it.
+    redundant.SetSolver(LinearSolverPartialPivLU);
+    EXPECT_THROW(ForwardDynamicsConstraintsNullSpace(s.model, s.q, s.qd, s.tau, redundant, qdd),
+                 Errors::RBDLInvalidParameterError);
+  }
+}
+
 TEST(ConstrainedDynamics, LinkagesStayClosedOverTenSeconds) {
   for (bool four_bar : {true, false}) {
     System s = four_bar ? fourBar(true) : sliderCrank(true);
@@ -631,14 +664,20 @@ TEST(ConstraintErrors, BadInputIsNamed) {
               original.AddContactConstraint(box, Vector3d(0.5, 0., 0.), Vector3d(1., 0., 0.));
             }).find("Copy()"),
             std::string::npos);
-  // More rows than degrees of freedom: the null-space method reports it instead of reading out of
-  // bounds.
+  // Redundant rows (three points held in three directions): the default
+  // ColPivHouseholderQR solves them as RBDL does, the same motion as the
+  // direct method; a solver that needs a regular matrix reports them.
   ConstraintSet too_many;
   for (const Vector3d& p :
        {Vector3d(0.5, 0., 0.), Vector3d(-0.3, 0.4, 0.), Vector3d(-0.3, -0.4, 0.)})
     for (const Vector3d& n : {Vector3d(1., 0., 0.), Vector3d(0., 1., 0.), Vector3d(0., 0., 1.)})
       too_many.AddContactConstraint(box, p, n);
   too_many.Bind(s.model);
+  VectorNd qdd_direct(qdd.size());
+  ForwardDynamicsConstraintsDirect(s.model, s.q, s.qd, s.tau, too_many, qdd_direct);
+  ForwardDynamicsConstraintsNullSpace(s.model, s.q, s.qd, s.tau, too_many, qdd);
+  EXPECT_TRUE(Near(qdd, qdd_direct, 1e-8));
+  too_many.SetSolver(LinearSolverPartialPivLU);
   EXPECT_NE(message([&] {
               ForwardDynamicsConstraintsNullSpace(s.model, s.q, s.qd, s.tau, too_many, qdd);
             }).find("rank deficient"),
