@@ -1,6 +1,7 @@
 # Sinew::muscle — Millard 2016 torque muscles and their curves (RBDL's muscle add-on).
 sinew_add_component(sinew_muscle muscle
-  src/TorqueMuscleFunctionFactory.cc src/Millard2016TorqueMuscle.cc)
+  src/TorqueMuscleFunctionFactory.cc src/Millard2016TorqueMuscle.cc src/MuscleFunctionFactory.cc
+  src/csvtools.cc)
 target_link_libraries(sinew_muscle PUBLIC Sinew::geometry)
 
 # Subject fitting with NLopt (private dependency), RBDL's RBDL_BUILD_ADDON_MUSCLE_FITTING.

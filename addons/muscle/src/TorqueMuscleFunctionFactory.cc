@@ -9,6 +9,8 @@
 
 #include <rbdl/rbdl_errors.h>
 
+#include "BezierChain.h"
+
 namespace RigidBodyDynamics {
 namespace Addons {
 namespace Muscle {
@@ -16,15 +18,12 @@ namespace Muscle {
 using namespace RigidBodyDynamics::Math;
 using Geometry::SegmentedQuinticBezierToolkit;
 typedef TorqueMuscleFunctionFactory::Curve Curve;
+using Internal::buildChain;
+using Internal::Knot;
 
 namespace {
 
 const double kSqrtEps = std::sqrt(std::numeric_limits<double>::epsilon());
-
-/// A point with a slope, where two corner sections meet.
-struct Knot {
-  double x, y, dydx;
-};
 
 [[noreturn]] void invalid(const std::string& function, const std::string& curve,
                           const std::string& what) {
@@ -39,23 +38,6 @@ void requireInUnitInterval(double value, const char* name, const std::string& fu
     msg << name << " must be in [0, 1], got " << value;
     invalid(function, curve, msg.str());
   }
-}
-
-/// One corner section per consecutive pair of knots, with the given
-/// (scaled) curviness per section; linear extrapolation from the end knots.
-void buildChain(const std::vector<Knot>& knots, const std::vector<double>& curviness,
-                const std::string& name, Curve& curve) {
-  const int sections = static_cast<int>(knots.size()) - 1;
-  MatrixNd mX(6, sections), mY(6, sections);
-  for (int k = 0; k < sections; ++k) {
-    const MatrixNd P = SegmentedQuinticBezierToolkit::calcQuinticBezierCornerControlPoints(
-        knots[k].x, knots[k].y, knots[k].dydx, knots[k + 1].x, knots[k + 1].y, knots[k + 1].dydx,
-        curviness[k]);
-    mX.col(k) = P.col(0);
-    mY.col(k) = P.col(1);
-  }
-  curve.updSmoothSegmentedFunction(mX, mY, knots.front().x, knots.back().x, knots.front().y,
-                                   knots.back().y, knots.front().dydx, knots.back().dydx, name);
 }
 
 }  // namespace
