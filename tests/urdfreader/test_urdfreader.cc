@@ -295,6 +295,54 @@ TEST(Features, PartialModels) {
                Errors::RBDLFileParseError);
 }
 
+// A TIAGo-style model: a torso-to-tool chain, a side link outside it with a
+// negative moment, and a near-massless link in the chain whose printed inertia
+// has a round-off-sized negative moment.
+const char* kTiagoStyle = R"(<?xml version="1.0"?>
+<robot name="tiago_style">
+  <link name="base"/>
+  <link name="torso"><inertial><mass value="10"/>
+    <inertia ixx="0.3" ixy="0" ixz="0" iyy="0.3" iyz="0" izz="0.2"/></inertial></link>
+  <link name="arm"><inertial><origin xyz="0 0 0.1"/><mass value="1.5"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.005"/></inertial></link>
+  <link name="arm_tool_link"><inertial><mass value="1e-06"/>
+    <inertia ixx="1e-08" ixy="2e-08" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/></inertial></link>
+  <link name="side"><inertial><mass value="0.5"/>
+    <inertia ixx="0.01" ixy="0.03" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="torso_lift" type="prismatic"><parent link="base"/><child link="torso"/>
+    <axis xyz="0 0 1"/><limit lower="0" upper="0.35" effort="2000" velocity="0.07"/></joint>
+  <joint name="arm_1" type="revolute"><parent link="torso"/><child link="arm"/>
+    <origin xyz="0.1 0 0.5"/><axis xyz="0 0 1"/><limit lower="-1" upper="2" effort="40" velocity="2"/></joint>
+  <joint name="arm_tool" type="fixed"><parent link="arm"/><child link="arm_tool_link"/>
+    <origin xyz="0 0 0.3"/></joint>
+  <joint name="side_mount" type="fixed"><parent link="torso"/><child link="side"/>
+    <origin xyz="0 0.2 0"/></joint>
+</robot>)";
+
+TEST(Features, PartialReadsCheckOnlyTheChainRead) {
+  // The side link (a heavy link with a negative moment) is refused by a full read...
+  Model whole;
+  EXPECT_THROW(URDFReadFromString(kTiagoStyle, &whole, false), Errors::RBDLFileParseError);
+  // ...and ignored by a partial read that does not reach it.
+  Model chain;
+  URDFModelInfo info;
+  ASSERT_TRUE(PartialURDFReadFromString(kTiagoStyle, &chain, "torso", {"arm_tool_link"}, false,
+                                        false, &info));
+  EXPECT_EQ(chain.qdot_size, 1u);
+  EXPECT_EQ(chain.GetBodyId("side"), std::numeric_limits<unsigned int>::max());
+  // The tool link's negative moment (-1e-8 at 1e-6 kg) is a warning, read as 0.
+  bool warned = false;
+  for (const std::string& w : info.warnings)
+    warned = warned || (w.find("arm_tool_link") != std::string::npos &&
+                        w.find("near-massless") != std::string::npos);
+  EXPECT_TRUE(warned);
+  const unsigned int tool = chain.GetBodyId("arm_tool_link");
+  ASSERT_NE(tool, std::numeric_limits<unsigned int>::max());
+  const unsigned int arm = chain.GetBodyId("arm");
+  const Matrix3d I_arm = chain.mBodies[arm].mInertia;
+  EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I_arm).eigenvalues().minCoeff(), 0.);
+}
+
 /// Expects a parse error whose message names every part.
 void expectParseError(const std::string& xml, const std::vector<std::string>& parts) {
   Model model;

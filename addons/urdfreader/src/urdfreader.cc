@@ -217,10 +217,11 @@ class Builder {
     const urdf::LinkConstSharedPtr root = urdf_.getLink(root_name);
     if (!root) parseError(source_, "root link '" + root_name + "' is not defined");
     selectLinks(root, tip_links);
+    // Only what is read is checked: a partial read ignores the rest of the file.
     for (const auto& entry : urdf_.links_)
-      checkLink(*entry.second);
+      if (selected_.count(entry.first)) checkLink(*entry.second);
     for (const auto& entry : urdf_.joints_)
-      checkJoint(*entry.second);
+      if (selected_.count(entry.second->child_link_name)) checkJoint(*entry.second);
 
     const Body root_body = bodyOf(*root);
     if (floating_base_) {
@@ -291,8 +292,17 @@ class Builder {
     msg << what << ": inertia (ixx " << in.ixx << ", ixy " << in.ixy << ", ixz " << in.ixz
         << ", iyy " << in.iyy << ", iyz " << in.iyz << ", izz " << in.izz
         << ") has principal moments " << moments.transpose();
-    if (moments[0] < -1e-9 * scale)
+    if (moments[0] < -1e-9 * scale) {
+      // Placeholder links of published models (TIAGo's) have masses near 0
+      // and inertias printed with few digits, whose rounding leaves a tiny
+      // negative moment; it carries no dynamics and is read as 0.
+      if (in.mass <= kNearMasslessKg && moments[0] >= -kRoundOffMomentKgM2) {
+        warn(msg.str() + ", a negative moment of a near-massless link (read as 0)");
+        clamped_inertia_.insert(link.name);
+        return;
+      }
       parseError(source_, msg.str() + ", not positive definite (a negative moment)");
+    }
     if (moments[0] <= 1e-9 * scale) {
       // Singular placeholder inertias occur in published models (ANYmal C's 'hatch').
       warn(msg.str() + ", singular (accepted)");
@@ -329,7 +339,12 @@ class Builder {
   Body bodyOf(const urdf::Link& link) const {
     if (!link.inertial) return Body();
     const urdf::Inertial& in = *link.inertial;
-    const Matrix3d I(in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz);
+    Matrix3d I(in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz);
+    if (clamped_inertia_.count(link.name)) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+      I = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.).asDiagonal() *
+          eig.eigenvectors().transpose();
+    }
     const SpatialTransform X = transformFromPose(in.origin);
     return Body(in.mass, X.r, Body::TransformInertiaToBodyFrame(I, X.E.transpose()));
   }
@@ -460,6 +475,10 @@ class Builder {
   const URDFReadOptions options_;
   URDFModelInfo& info_;
   std::set<std::string> selected_;
+  /// Near-massless links whose round-off negative moments are read as 0.
+  std::set<std::string> clamped_inertia_;
+  static constexpr double kNearMasslessKg = 1e-3;
+  static constexpr double kRoundOffMomentKgM2 = 1e-6;
 };
 
 std::string readFile(const char* filename) {
