@@ -157,6 +157,7 @@ TEST(Allocations, MuscleCurvesAndTorquesDoNotAllocate) {
                     curve.calcValue(x) + curve.calcDerivative(x, 1) + curve.calcDerivative(x, 2);
             }));
   EXPECT_EQ(0, countAllocations([&] { sink += m.calcJointTorque(-1.2, 2.0, 0.7); }));
+  m.calcTorqueMuscleInfo(-1.2, 2.0, 0.7, info);  // sizes info.fittingInfo once
   EXPECT_EQ(0, countAllocations([&] { m.calcTorqueMuscleInfo(-1.2, 2.0, 0.7, info); }));
   EXPECT_TRUE(std::isfinite(sink + info.jointTorque));
 }

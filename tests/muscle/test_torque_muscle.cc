@@ -343,3 +343,100 @@ TEST(Fitting, MakesAnInfeasibleProfileFeasibleAndKeepsAFeasibleOne) {
 
 }  // namespace
 #endif
+
+namespace {
+
+// RBDL 3.3.1 returns, for the Anderson 2007 set, the zero of the passive curve
+// without the passive-curve angle offset (while it evaluates the curve at
+// fibre angle - offset), and for the Gymnast set checks its zero at the
+// unshifted argument, getting NaN whenever the offset is not 0 (see
+// docs/coming-from-rbdl.md). Sinew's angle is where the passive torque vanishes.
+TEST(Millard2016, SmallestPassiveTorqueAngleFollowsTheCurveOffset) {
+  struct Case {
+    DataSet::item set;
+    int joint;
+    const char* name;
+  };
+  for (const Case& c : {Case{DataSet::Anderson2007, Anderson2007::HipFlexion, "hip flexor"},
+                        Case{DataSet::Gymnast, Gymnast::LumbarExtension, "lumbar extensor"}}) {
+    Millard2016TorqueMuscle m(c.set, youngMale(), c.joint, 0., 1., 1., c.name);
+    const double unshifted = m.getJointAngleAtSmallestNormalizedPassiveIsometricTorque();
+    m.setPassiveCurveAngleOffset(0.1);
+    const double angle = m.getJointAngleAtSmallestNormalizedPassiveIsometricTorque();
+    ASSERT_TRUE(std::isfinite(angle)) << c.name;
+    EXPECT_NEAR(std::fabs(angle - unshifted), 0.1, 1e-12) << c.name;
+    TorqueMuscleInfo info;
+    m.calcTorqueMuscleInfo(angle, 0., 0., info);
+    EXPECT_LT(std::fabs(info.fiberPassiveTorqueAngleMultiplier), 1e-6) << c.name;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// RBDL's programs index TorqueMuscleInfo::fittingInfo (23 second derivatives
+// in RBDL's layout); each entry is checked against central differences of the
+// analytic first derivatives.
+TEST(Millard2016, FittingInfoHoldsRbdlsSecondDerivatives) {
+  Millard2016TorqueMuscle m(DataSet::Gymnast, youngMale(), Gymnast::HipExtension, 0.1, 1., 1.,
+                            "hip");
+  m.setActiveTorqueAngleCurveBlendingVariable(0.2);
+  m.setPassiveTorqueAngleCurveBlendingVariable(0.3);
+  m.setTorqueAngularVelocityCurveBlendingVariable(0.1);
+  m.setActiveTorqueAngleCurveAngleScaling(1.3);
+  m.setPassiveCurveAngleOffset(0.05);
+  m.setNormalizedDampingCoefficient(0.1);
+  const double q = 1.3, qdot = -2.0, a = 0.6, h = 1e-5;
+  const double omega_max = std::fabs(m.getMaximumConcentricJointAngularVelocity());
+  TorqueMuscleInfo info;
+  m.calcTorqueMuscleInfo(q, qdot, a, info);
+  ASSERT_EQ(info.fittingInfo.size(), 23);
+  const VectorNd H = info.fittingInfo;
+  typedef double TorqueMuscleInfo::*Field;
+  const auto fd = [&](const std::function<void(double)>& set, double value, Field field) {
+    TorqueMuscleInfo hi, lo;
+    set(value + h);
+    m.calcTorqueMuscleInfo(q, qdot, a, hi);
+    set(value - h);
+    m.calcTorqueMuscleInfo(q, qdot, a, lo);
+    set(value);
+    return (hi.*field - lo.*field) / (2. * h);
+  };
+  const auto lambdaV = [&](double v) { m.setTorqueAngularVelocityCurveBlendingVariable(v); };
+  const auto offset = [&](double v) { m.setPassiveCurveAngleOffset(v); };
+  const auto scaling = [&](double v) { m.setActiveTorqueAngleCurveAngleScaling(v); };
+  const auto omegaMax = [&](double v) { m.setMaximumConcentricJointAngularVelocity(v); };
+  struct Entry {
+    int index;
+    std::function<void(double)> set;
+    double value;
+    Field field;
+  };
+  const std::vector<Entry> entries{
+      {1, lambdaV, 0.1, &TorqueMuscleInfo::DjointTorque_DactiveTorqueAngleBlendingVariable},
+      {8, offset, 0.05, &TorqueMuscleInfo::DjointTorque_DpassiveTorqueAngleBlendingVariable},
+      {9, offset, 0.05, &TorqueMuscleInfo::DjointTorque_DpassiveTorqueAngleCurveAngleOffset},
+      {11, offset, 0.05, &TorqueMuscleInfo::DfiberPassiveTorqueAngleMultiplier_DblendingVariable},
+      {12, offset, 0.05, &TorqueMuscleInfo::DfiberPassiveTorqueAngleMultiplier_DangleOffset},
+      {13, scaling, 1.3, &TorqueMuscleInfo::DjointTorque_DactiveTorqueAngleAngleScaling},
+      {14, omegaMax, omega_max, &TorqueMuscleInfo::DjointTorque_DactiveTorqueAngleAngleScaling},
+      {15, omegaMax, omega_max, &TorqueMuscleInfo::DjointTorque_DmaximumAngularVelocity},
+      {17, omegaMax, omega_max,
+       &TorqueMuscleInfo::DjointTorque_DpassiveTorqueAngleBlendingVariable},
+      {20, omegaMax, omega_max,
+       &TorqueMuscleInfo::DjointTorque_DpassiveTorqueAngleCurveAngleOffset},
+      {21, offset, 0.05, &TorqueMuscleInfo::DjointTorque_DpassiveTorqueAngleBlendingVariable},
+      {22, offset, 0.05, &TorqueMuscleInfo::DjointTorque_DpassiveTorqueAngleCurveAngleOffset}};
+  for (const Entry& e : entries) {
+    const double expected = fd(e.set, e.value, e.field);
+    EXPECT_NEAR(H[e.index], expected, 1e-4 * (1. + std::fabs(expected))) << "entry " << e.index;
+  }
+  // The blending variables enter linearly: their squares vanish.
+  for (int k : {0, 2, 5, 10, 18})
+    EXPECT_EQ(H[k], 0.) << "entry " << k;
+  // A non-trivial state: the checked entries are not all zero.
+  EXPECT_GT(std::fabs(H[9]) + std::fabs(H[13]) + std::fabs(H[15]), 1e-3);
+}
+
+}  // namespace

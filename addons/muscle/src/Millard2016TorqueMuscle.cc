@@ -127,6 +127,9 @@ double blend(const Geometry::SmoothSegmentedFunction& f, double x, double lambda
   return (1. - lambda) * f.calcValue(x) + lambda * lambda_max;
 }
 
+/// Entries of TorqueMuscleInfo::fittingInfo (RBDL's 23 second derivatives).
+constexpr Eigen::Index kFittingInfoSize = 23;
+
 [[noreturn]] void fail(const std::string& muscle, const std::string& what) {
   throw Errors::RBDLInvalidParameterError("Millard2016TorqueMuscle '" + muscle + "': " + what);
 }
@@ -470,6 +473,33 @@ void Millard2016TorqueMuscle::updTorqueMuscleInfo(double a, double q, double qdo
   tmi.DjointTorque_DpassiveTorqueAngleCurveAngleOffset = S * (dtP_doffset + dtB_doffset);
   tmi.DjointTorque_DactiveTorqueAngleAngleScaling = S * a * dtA_dsA * tV;
   tmi.DjointTorque_DmaximumAngularVelocity = S * (a * tA * dtV_domegaMax + dtB_domegaMax);
+  if (tmi.fittingInfo.size() != kFittingInfoSize) return;
+  // RBDL's second derivatives for fitting (its layout), in the variables
+  // lambda_A, lambda_V, lambda_P, the passive offset, s_A and omega_max;
+  // tau is linear in each blending variable, so their squares vanish.
+  const double d2fA = mTaCurve.calcDerivative(thetaA, 2);
+  const double d2fP = mTpCurve.calcDerivative(thetaP, 2);
+  const double d2fV = mTvCurve.calcDerivative(w, 2);
+  const double damp = 1. - beta * w;  // tP + tB = tP damp
+  const double d2thetaA_dsA2 = 2. * (theta - thetaStar) / (sA * sA * sA);
+  const double d2w_domegaMax2 = 2. * omega / (mOmegaMax * mOmegaMax * mOmegaMax);
+  VectorNd& h = tmi.fittingInfo;
+  h.setZero();
+  h[1] = S * a * dtA_dlambda * dtV_dlambda;   // d2t/dlambdaA dlambdaV
+  h[8] = S * dfP * damp;                      // d2t/dlambdaP doffset
+  h[9] = S * (1. - mTpLambda) * d2fP * damp;  // d2t/doffset2
+  h[11] = dfP;                                // d2tP/dlambdaP doffset
+  h[12] = (1. - mTpLambda) * d2fP;            // d2tP/doffset2
+  h[13] = S * a * (1. - mTaLambda) * tV *     // d2t/dsA2
+          (d2fA * dthetaA_dsA * dthetaA_dsA + dfA * d2thetaA_dsA2);
+  h[14] = S * a * dtA_dsA * dtV_domegaMax;  // d2t/dsA domegaMax
+  h[15] = S * (a * tA * (1. - mTvLambda) *  // d2t/domegaMax2
+                   (d2fV * dw_domegaMax * dw_domegaMax + dfV * d2w_domegaMax2) -
+               beta * tP * d2w_domegaMax2);
+  h[17] = S * beta * fP * dw_domegaMax;                      // d2t/domegaMax dlambdaP
+  h[20] = S * (1. - mTpLambda) * dfP * beta * dw_domegaMax;  // d2t/domegaMax doffset
+  h[21] = h[8];                                              // d2t/dlambdaP doffset
+  h[22] = h[9];                                              // d2t/doffset2
 }
 
 double Millard2016TorqueMuscle::calcJointTorque(double jointAngle, double jointAngularVelocity,
@@ -482,6 +512,9 @@ double Millard2016TorqueMuscle::calcJointTorque(double jointAngle, double jointA
 void Millard2016TorqueMuscle::calcTorqueMuscleInfo(
     double jointAngle, double jointAngularVelocity, double activation,
     TorqueMuscleInfo& updTorqueMuscleInfoStruct) const {
+  // RBDL's programs index fittingInfo after this call; sized once per info.
+  if (updTorqueMuscleInfoStruct.fittingInfo.size() != kFittingInfoSize)
+    updTorqueMuscleInfoStruct.fittingInfo.resize(kFittingInfoSize);
   updTorqueMuscleInfo(activation, jointAngle, jointAngularVelocity, updTorqueMuscleInfoStruct);
 }
 

@@ -215,8 +215,11 @@ struct TorqueMuscleInfo {
   double DjointTorque_DpassiveTorqueAngleCurveAngleOffset;     ///< N m/rad
   double DjointTorque_DactiveTorqueAngleAngleScaling;          ///< N m
   double DjointTorque_DmaximumAngularVelocity;                 ///< N m s/rad
-  /// RBDL's second derivatives for Ipopt; Sinew's NLopt fitting does not need
-  /// them and leaves this empty.
+  /// RBDL's 23 second derivatives of the joint torque (and of the passive
+  /// multiplier) in RBDL's layout: entries 0-9 in (lambda_A, lambda_V,
+  /// lambda_P, offset), 10-12 of t_P in (lambda_P, offset), 13-22 in (s_A,
+  /// omega_max, lambda_P, offset); N m per unit of each variable.
+  /// Millard2016TorqueMuscle::calcTorqueMuscleInfo sizes and fills it.
   RigidBodyDynamics::Math::VectorNd fittingInfo;
   TorqueMuscleInfo();  ///< Every scalar field NaN.
 };
