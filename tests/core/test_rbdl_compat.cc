@@ -238,3 +238,29 @@ TEST(RbdlCompatCustomJoint, PartlyWrittenTransformIsReported) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace RigidBodyDynamics;
+using namespace RigidBodyDynamics::Math;
+
+// RBDL 3.3.1's NonlinearEffects drops c_J of bodies attached to the root,
+// which Euler-angle joints have; Sinew's keeps the definition
+// NonlinearEffects == InverseDynamics(q, qdot, 0) (docs/coming-from-rbdl.md).
+TEST(RbdlCompatDynamics, NonlinearEffectsOfEulerJointsAtTheRoot) {
+  for (JointType type :
+       {JointTypeEulerZYX, JointTypeEulerXYZ, JointTypeEulerYXZ, JointTypeEulerZXY}) {
+    Model model;
+    const Body body(1.5, Vector3d(0.1, -0.2, 0.3), Vector3d(0.2, 0.3, 0.4));
+    const unsigned int root = model.AddBody(0, SpatialTransform(), Joint(type), body, "root");
+    model.AddBody(root, Xtrans(Vector3d(0., 0.5, 0.)), Joint(JointTypeRevoluteX), body, "tip");
+    const VectorNd q = (VectorNd(4) << 0.4, -0.6, 0.9, 0.3).finished();
+    const VectorNd qdot = (VectorNd(4) << 1.1, -0.7, 0.5, 0.8).finished();
+    VectorNd c(4), tau(4);
+    NonlinearEffects(model, q, qdot, c);
+    InverseDynamics(model, q, qdot, VectorNd::Zero(4), tau);
+    EXPECT_TRUE(c.isApprox(tau, 1e-12)) << type;
+  }
+}
+
+}  // namespace
