@@ -887,7 +887,8 @@ int runStarts(const StudyOptions& o, const std::vector<std::string>& starts, int
     out.commit();
     return 1;
   }
-  std::cout << "Best start: " << best << " (cost " << best_cost << ", "
+  std::cout << std::defaultfloat << std::setprecision(6) << "Best start: " << best << " (cost "
+            << best_cost << ", "
             << (best_rank == 0   ? "converged and physically valid"
                 : best_rank == 1 ? "converged but physically INVALID"
                                  : "NOT converged")
