@@ -325,6 +325,12 @@ def test_constraint_errors():
     twice.AddContactConstraint(foot, TOE, [0., 0., 1.], "second")
     twice.AddContactConstraint(foot, HEEL, [0., 0., 1.], "again")
     twice.Bind(model)
+    # A repeated row: the default ColPivHouseholderQR solves it as RBDL does (the same motion
+    # as the direct method); a solver that needs a regular matrix names the row.
+    direct = sinew.forward_dynamics_constraints_direct(model, q, q, q, twice)
+    null_space = sinew.forward_dynamics_constraints_null_space(model, q, q, q, twice)
+    assert np.allclose(null_space, direct, atol=1e-8)
+    twice.SetSolver(sinew.LinearSolverPartialPivLU)
     with pytest.raises(sinew.RBDLInvalidParameterError, match="again|row 2"):
         sinew.forward_dynamics_constraints_null_space(model, q, q, q, twice)
     cs = standing(model, foot)
