@@ -71,10 +71,11 @@ if(BUILD_TESTING)
   set_tests_properties(lift_study_quick PROPERTIES
     PASS_REGULAR_EXPRESSION "schema ok" TIMEOUT 1200 PROCESSORS 2)
   # The compact formulation (reduced coordinates, 6/4/6 intervals, 580 variables): with Ipopt
-  # it converges from the naive guess; SLSQP, far slower to converge, runs part of its solve
-  # for the schema check.
+  # it converges from the naive guess. At RKF45 1e-6 the floor and range rows leave its KKT
+  # residual at 1.6e-5 (the integrator's noise), so it runs at 1e-7. SLSQP, far slower to
+  # converge, runs part of its solve for the schema check.
   add_test(NAME lift_study_compact_quick
-           COMMAND sh -c "rm -rf '${_out}/compact' '${_out}/compact.interrupted'; '$<TARGET_FILE:lift-study>' --quick --formulation compact --time-limit ${_study_limit} --no-plots --data '${_stoop2}' --out '${_out}/compact' || true; /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/lift/check_study_summary.py' '${_out}/compact' ${_study_check}")
+           COMMAND sh -c "rm -rf '${_out}/compact' '${_out}/compact.interrupted'; '$<TARGET_FILE:lift-study>' --quick --formulation compact --tolerance 1e-7 --time-limit ${_study_limit} --no-plots --data '${_stoop2}' --out '${_out}/compact' || true; /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/lift/check_study_summary.py' '${_out}/compact' ${_study_check}")
   set_tests_properties(lift_study_compact_quick PROPERTIES
     PASS_REGULAR_EXPRESSION "schema ok" TIMEOUT 1200 PROCESSORS 2)
   add_test(NAME lift_study_compact_slsqp
