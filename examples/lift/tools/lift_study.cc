@@ -76,6 +76,7 @@ struct StudyOptions {
   std::vector<std::string> starts;   // empty: kDefaultStarts, or one start with --quick
   std::string start;                 // one start run in this process (the multi-start's child)
   int threads = 0;                   // 0: 2, or 1 per start when starts run concurrently
+  bool fail_if_invalid = false;      // exit 4 for a converged but physically invalid solution
 };
 
 /// The starts of a multi-start: the paper's guess with its phase durations,
@@ -142,6 +143,8 @@ void addOptions(CLI::App& app, StudyOptions& o) {
       ->check(cli::oneOf(kKnownStarts));
   app.add_option("--start", o.start, "solve from one of the --starts guesses in this process")
       ->check(cli::oneOf(kKnownStarts));
+  app.add_flag("--fail-if-invalid", o.fail_if_invalid,
+               "exit with status 4 when the converged solution fails a validity check");
   app.add_option("--threads", o.threads, "threads integrating the shooting intervals")
       ->check(cli::integerIn(1, 64));
 }
@@ -719,9 +722,10 @@ void plotAndCommit(const StudyOptions& o, Case which, bool converged, StagedFold
             << (o.no_plots ? "" : ", *.png") << "\n";
 }
 
-/// Exit status: 0 converged and valid, 3 not converged, 4 converged but invalid.
-int exitStatus(bool converged, bool valid) {
-  return !converged ? 3 : valid ? 0 : 4;
+/// Exit status: 0 converged, 3 not converged; with --fail-if-invalid, 4 when
+/// converged but physically invalid (the verdict is printed either way).
+int exitStatus(const StudyOptions& o, bool converged, bool valid) {
+  return !converged ? 3 : valid || !o.fail_if_invalid ? 0 : 4;
 }
 
 int runOneStart(const StudyOptions& o, const std::string& start) {
@@ -733,11 +737,11 @@ int runOneStart(const StudyOptions& o, const std::string& start) {
   const SolveOutcome r = solve(study, guess, start, t);
   const ValidityReport v = writeResults(study, t, r, start, o, out);
   plotAndCommit(o, study.settings.which, r.converged, out);
-  return exitStatus(r.converged, v.valid());
+  return exitStatus(o, r.converged, v.valid());
 }
 
 /// The command line of a start's child process: ours without the options the
-/// parent decides (--out, --starts, --start, --threads, --no-plots).
+/// parent decides (--out, --starts, --start, --threads, --no-plots, --fail-if-invalid).
 std::vector<std::string> childArguments(int argc, char** argv, const std::string& start,
                                         const std::string& out, int threads) {
   const std::vector<std::string> decided = {"--out", "--starts", "--start", "--threads"};
@@ -749,11 +753,12 @@ std::vector<std::string> childArguments(int argc, char** argv, const std::string
       if (a.find('=') == std::string::npos) ++i;  // its value follows
       continue;
     }
-    if (a == "--no-plots") continue;
+    if (a == "--no-plots" || a == "--fail-if-invalid") continue;
     args.push_back(a);
   }
-  args.insert(args.end(),
-              {"--start", start, "--out", out, "--threads", std::to_string(threads), "--no-plots"});
+  // A child's exit status tells the parent whether its solution is valid.
+  args.insert(args.end(), {"--start", start, "--out", out, "--threads", std::to_string(threads),
+                           "--no-plots", "--fail-if-invalid"});
   return args;
 }
 
@@ -906,7 +911,7 @@ int runStarts(const StudyOptions& o, const std::vector<std::string>& starts, int
       j.at("kkt_residual").get<double>()};
   const ValidityReport v = writeResults(study, t, r, best, o, out, &outcomes);
   plotAndCommit(o, study.settings.which, r.converged, out);
-  return exitStatus(r.converged, v.valid());
+  return exitStatus(o, r.converged, v.valid());
 }
 
 }  // namespace
