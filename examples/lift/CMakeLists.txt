@@ -82,9 +82,11 @@ if(BUILD_TESTING)
            COMMAND sh -c "rm -rf '${_out}/compact-slsqp' '${_out}/compact-slsqp.interrupted'; '$<TARGET_FILE:lift-study>' --quick --solver slsqp --time-limit 90 --no-plots --data '${_stoop2}' --out '${_out}/compact-slsqp' || true; /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/lift/check_study_summary.py' '${_out}/compact-slsqp'")
   set_tests_properties(lift_study_compact_slsqp PROPERTIES
     PASS_REGULAR_EXPRESSION "schema ok" TIMEOUT 600 PROCESSORS 2)
-  # The multi-start: two starts solved concurrently, one process each, every outcome kept.
+  # The multi-start: two starts run concurrently, one process each, every outcome kept.
+  # The mechanism is what is tested, so each start stops after a few iterations
+  # (lift_study_quick checks convergence).
   add_test(NAME lift_study_multistart_quick
-           COMMAND sh -c "rm -rf '${_out}/multistart' '${_out}/multistart.interrupted'; '$<TARGET_FILE:lift-study>' --quick --starts naive,naive-short --time-limit ${_study_limit} --no-plots --out '${_out}/multistart' || true; /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/lift/check_study_summary.py' '${_out}/multistart' --starts 2")
+           COMMAND sh -c "rm -rf '${_out}/multistart' '${_out}/multistart.interrupted'; '$<TARGET_FILE:lift-study>' --quick --starts naive,naive-short --max-iterations 5 --time-limit ${_study_limit} --no-plots --out '${_out}/multistart' || true; /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/lift/check_study_summary.py' '${_out}/multistart' --starts 2")
   set_tests_properties(lift_study_multistart_quick PROPERTIES
     PASS_REGULAR_EXPRESSION "schema ok" TIMEOUT 1200 PROCESSORS 2)
   add_test(NAME lift_study_unknown_start COMMAND lift-study --starts naive,guesswork)

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -271,6 +273,31 @@ TEST(AuthorsSolution, PassesTheValidityChecksButTheHumanOnlyWristAndShank) {
     EXPECT_GT(r.lowest_box_point_m, -1e-3) << caseName(which);
     EXPECT_GT(r.lowest_body_point_m, 0.) << caseName(which);
     ASSERT_EQ(r.joints.size(), physiologicalRanges().size());
+  }
+}
+
+// The box-leg rows of the default formulation at the authors' node states:
+// their exo solution keeps both rear corners of the box in front of the legs
+// by more than kBoxLegClearance at every node of phases 2 and 3; in their
+// human-only solution the tilted box's rear bottom corner passes behind the
+// shank (the validity check's ankle-knee overlap), which these rows exclude.
+TEST(AuthorsSolution, BoxLegRowsHoldForTheExoSolutionAndCatchTheHumanOnlyShank) {
+  for (Case which : {Case::HumanOnly, Case::WithExo}) {
+    AuthorsNlp nlp(which);
+    LiftModel lift(which);
+    const ocp::ShootingTrajectory& t = nlp.solution.trajectory;
+    const int n = static_cast<int>(lift.dofCount());
+    double lowest = 1e9;
+    for (int k = 0; k < nlp.problem.nodeCount(); ++k) {
+      if (nlp.problem.nodeInfo(k, t.durations).phase < 1) continue;
+      const std::array<double, 2> clearance =
+          boxLegClearances(lift, t.states[static_cast<size_t>(k)].head(n));
+      lowest = std::min({lowest, clearance[0], clearance[1]});
+    }
+    if (which == Case::WithExo)
+      EXPECT_GT(lowest, kBoxLegClearance);
+    else
+      EXPECT_LT(lowest, 0.);
   }
 }
 

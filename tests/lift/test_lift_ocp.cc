@@ -20,6 +20,7 @@ TEST(LiftOcp, RowsPerNodeFollowTheSpec) {
   LiftFormulation authors_code;
   authors_code.lumbar_coupling_in_dynamics = false;
   authors_code.floor_rows = false;
+  authors_code.box_leg_rows = false;
   const LiftShootingSystem human(Case::HumanOnly, settings.intervals, authors_code);
   ocp::MultipleShootingProblem problem(human, liftPhases(settings));
   ASSERT_EQ(problem.nodeCount(), 43);
@@ -46,14 +47,18 @@ TEST(LiftOcp, RowsPerNodeFollowTheSpec) {
   // torque pair to vanish instead of the velocity row.
   LiftFormulation coupled_formulation;
   coupled_formulation.floor_rows = false;
+  coupled_formulation.box_leg_rows = false;
   const LiftShootingSystem coupled(Case::HumanOnly, settings.intervals, coupled_formulation);
   for (int node : {0, 5, 15, 20, 27, 42})
     EXPECT_EQ(rows_of(coupled, node), rows(node) + (node == 0 || node == 42 ? 1 : 0)) << node;
   // The default adds the floor rows: 11 human points at every node (ankle up
-  // to the grip point), and the box's 2 bottom corners in phase 3.
+  // to the grip point), and the box's 2 bottom corners in phase 3; and the
+  // box's 2 rear corners against the legs in phases 2 and 3.
   const LiftShootingSystem valid(Case::HumanOnly, settings.intervals);
   for (int node : {0, 5, 15, 20, 27, 42})
-    EXPECT_EQ(rows_of(valid, node), rows_of(coupled, node) + 11 + (node >= 27 ? 2 : 0)) << node;
+    EXPECT_EQ(rows_of(valid, node),
+              rows_of(coupled, node) + 11 + (node >= 27 ? 2 : 0) + (node >= 15 ? 2 : 0))
+        << node;
   // The authors' rows: the 6 phase-1 constraint velocities (feet, box) at the
   // start, no lumbar coupling there; box z, pelvis x and pitch rates and the
   // coupling at the end; no hand-force rows at the first node of phase 2.
@@ -120,6 +125,32 @@ TEST(LiftOcp, NodeConstraintJacobianMatchesCentralDifferences) {
             system, problem.nodeInfo(k, guess.durations), x, u);
       }
     }
+}
+
+// The cost charges the motors' normalised torques with motor_effort_weight
+// next to the activations (1/4 of the squared sum), and its gradient is exact.
+TEST(LiftOcp, MotorEffortIsChargedWithItsWeight) {
+  const int nu = 20;
+  VectorNd u = VectorNd::Constant(nu, 0.2);
+  u[18] = 0.5, u[19] = -0.8;
+  const VectorNd x = VectorNd::Zero(48);
+  for (double weight : {0., 1., 0.3}) {
+    LiftFormulation f;
+    f.motor_effort_weight = weight;
+    LiftShootingSystem exo(Case::WithExo, {2, 2, 2}, f);
+    const double expected = 0.25 * (18 * 0.04 + weight * (0.25 + 0.64));
+    EXPECT_NEAR(exo.runningCost(0, x, u), expected, 1e-15) << weight;
+    VectorNd Lx, Lu;
+    exo.runningCostGradient(0, x, u, Lx, Lu);
+    for (int i = 0; i < nu; ++i) {
+      VectorNd up = u, down = u;
+      up[i] += 1e-6, down[i] -= 1e-6;
+      EXPECT_NEAR(Lu[i], (exo.runningCost(0, x, up) - exo.runningCost(0, x, down)) / 2e-6, 1e-9)
+          << "weight " << weight << ", control " << i;
+    }
+  }
+  // The paper's formulation charges activations only.
+  EXPECT_EQ(authorsFormulation(Case::WithExo).motor_effort_weight, 0.);
 }
 
 TEST(LiftOcp, ArgumentsThatDoNotFitAreErrors) {

@@ -27,6 +27,8 @@ const Vector3d trunk_strap(0.028954, 0., 0.116112);
 const Vector3d box_com(0., 0., 0.);
 const Vector3d box_bottom(0., 0., -0.125);
 const Vector3d box_top(0., 0., 0.225);
+const Vector3d box_rear_bottom(-0.125, 0., -0.125);
+const Vector3d box_rear_top(-0.125, 0., 0.225);
 const Vector3d box_handle(0., 0., 0.146550);
 const Vector3d torso_module_strap(0.115631, 0., 0.);
 }  // namespace points
@@ -421,10 +423,10 @@ std::vector<LiftModel::NamedPoint> LiftModel::stickFigurePoints() const {
                                {"elbow", lower_arm, Vector3d::Zero(), Part::Human},
                                {"wrist", hand, Vector3d::Zero(), Part::Human},
                                {"grip", hand, points::grip, Part::Human},
-                               {"box1", box, Vector3d(-0.125, 0., -0.125), Part::Box},
+                               {"box1", box, points::box_rear_bottom, Part::Box},
                                {"box2", box, Vector3d(0.125, 0., -0.125), Part::Box},
                                {"box3", box, Vector3d(0.125, 0., 0.225), Part::Box},
-                               {"box4", box, Vector3d(-0.125, 0., 0.225), Part::Box}};
+                               {"box4", box, points::box_rear_top, Part::Box}};
   if (hasExo())
     p.insert(p.end(), {{"exo_pelvis", exo_pelvis_module, Vector3d::Zero(), Part::Exo},
                        {"exo_thigh", exo_thigh_module, Vector3d::Zero(), Part::Exo},

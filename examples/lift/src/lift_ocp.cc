@@ -67,13 +67,70 @@ const double kExoBounds[9][3] = {{-1.0, 1.0, 2.5},
                                  {-0.5, 0.5, 1.0},
                                  {-M_PI / 2, M_PI / 2, 7.854}};
 
+/// A point of the leg outline of LiftFormulation::box_leg_rows.
+struct LegOutlinePoint {
+  unsigned int body;
+  Vector3d point;
+};
+
+/// The leg outline from the ground up: toe, ankle, knee, hip.
+std::array<LegOutlinePoint, 4> legOutline(const LiftModel& lift) {
+  return {{{lift.foot, points::toe},
+           {lift.foot, Vector3d::Zero()},
+           {lift.shank, Vector3d::Zero()},
+           {lift.thigh, Vector3d::Zero()}}};
+}
+
+/// Where a height falls on the outline: segment k..k+1, the fraction alpha
+/// along it (clamped to the ends below the toe and above the hip), the
+/// outline's x there, and whether alpha depends on the heights (inside).
+struct OutlineBracket {
+  size_t k = 0;
+  double alpha = 0., x_leg = 0.;
+  bool inside = false;
+};
+
+OutlineBracket bracketOf(const std::array<Vector3d, 4>& at, const Vector3d& corner) {
+  OutlineBracket b;
+  if (corner.z() >= at[3].z()) {
+    b.k = 2, b.alpha = 1.;
+  } else if (corner.z() > at[0].z()) {
+    while (b.k + 2 < at.size() && corner.z() > at[b.k + 1].z())
+      ++b.k;
+    const double rise = at[b.k + 1].z() - at[b.k].z();
+    if (rise > 0.) {
+      b.alpha = std::clamp((corner.z() - at[b.k].z()) / rise, 0., 1.);
+      b.inside = b.alpha > 0. && b.alpha < 1.;
+    }
+  }
+  b.x_leg = at[b.k].x() + b.alpha * (at[b.k + 1].x() - at[b.k].x());
+  return b;
+}
+
 }  // namespace
+
+std::array<double, 2> boxLegClearances(LiftModel& lift, const VectorNd& q) {
+  Model& m = lift.mutableModel();
+  const std::array<LegOutlinePoint, 4> outline = legOutline(lift);
+  std::array<Vector3d, 4> at;
+  for (size_t k = 0; k < outline.size(); ++k)
+    at[k] = CalcBodyToBaseCoordinates(m, q, outline[k].body, outline[k].point, k == 0);
+  std::array<double, 2> clearance;
+  const std::array<Vector3d, 2> corners = {points::box_rear_bottom, points::box_rear_top};
+  for (size_t i = 0; i < corners.size(); ++i) {
+    const Vector3d c = CalcBodyToBaseCoordinates(m, q, lift.box, corners[i], false);
+    clearance[i] = c.x() - bracketOf(at, c).x_leg;
+  }
+  return clearance;
+}
 
 LiftFormulation authorsFormulation(Case which) {
   LiftFormulation f;
   f.lumbar_coupling_in_dynamics = false;
   f.authors_boundary_conditions = true;
   f.floor_rows = false;
+  f.box_leg_rows = false;
+  f.motor_effort_weight = 0.;
   f.physiological_ranges = false;
   f.wrist_passive_scale = which == Case::WithExo ? 1. : 0.;
   return f;
@@ -246,14 +303,18 @@ void LiftShootingSystem::dynamicsJacobian(int phase, const VectorNd& x, const Ve
 }
 
 double LiftShootingSystem::runningCost(int, const VectorNd&, const VectorNd& u) {
-  return 0.25 * u.head(LiftMuscles::kMtgCount).squaredNorm();  // §7.4
+  const Eigen::Index motors = u.size() - LiftMuscles::kMtgCount;
+  return 0.25 * (u.head(LiftMuscles::kMtgCount).squaredNorm() +  // §7.4
+                 formulation_.motor_effort_weight * u.tail(motors).squaredNorm());
 }
 
 void LiftShootingSystem::runningCostGradient(int, const VectorNd& x, const VectorNd& u,
                                              VectorNd& Lx, VectorNd& Lu) {
   Lx = VectorNd::Zero(x.size());
   Lu = VectorNd::Zero(u.size());
+  const Eigen::Index motors = u.size() - LiftMuscles::kMtgCount;
   Lu.head(LiftMuscles::kMtgCount) = 0.5 * u.head(LiftMuscles::kMtgCount);
+  Lu.tail(motors) = 0.5 * formulation_.motor_effort_weight * u.tail(motors);
 }
 
 void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s,
@@ -483,6 +544,36 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
         [&] { return clearance_gradient(lift_.shank, Vector3d::Zero(), points::box_bottom); });
     add(hip_clearance, kLegClearance, kInf, 0.1,
         [&] { return clearance_gradient(lift_.thigh, Vector3d::Zero(), points::box_top); });
+  }
+  if (phase >= 1 && formulation_.box_leg_rows) {
+    // The box's rear corners in front of the leg outline at their heights:
+    // x_c - x_leg(z_c) >= kBoxLegClearance (boxLegClearances).
+    const std::array<LegOutlinePoint, 4> outline = legOutline(lift_);
+    bool first = true;
+    for (const Vector3d& corner : {points::box_rear_bottom, points::box_rear_top}) {
+      std::array<Vector3d, 4> at;
+      Vector3d c_at = Vector3d::Zero();
+      if (values) {
+        c_at = CalcBodyToBaseCoordinates(m, s->q, lift_.box, corner, first);
+        for (size_t k = 0; k < outline.size(); ++k)
+          at[k] = CalcBodyToBaseCoordinates(m, s->q, outline[k].body, outline[k].point, false);
+      }
+      first = false;
+      const OutlineBracket b = values ? bracketOf(at, c_at) : OutlineBracket();
+      add(c_at.x() - b.x_leg, kBoxLegClearance, kInf, 0.1, [&] {
+        const MatrixNd Jc = point_jacobian(lift_.box, corner);
+        const MatrixNd Ja = point_jacobian(outline[b.k].body, outline[b.k].point);
+        const MatrixNd Jb = point_jacobian(outline[b.k + 1].body, outline[b.k + 1].point);
+        Eigen::RowVectorXd dx_leg = Ja.row(0) + b.alpha * (Jb.row(0) - Ja.row(0));
+        if (b.inside) {  // x_leg moves with the fraction too
+          const double rise = at[b.k + 1].z() - at[b.k].z();
+          const Eigen::RowVectorXd dalpha =
+              ((Jc.row(2) - Ja.row(2)) - b.alpha * (Jb.row(2) - Ja.row(2))) / rise;
+          dx_leg += (at[b.k + 1].x() - at[b.k].x()) * dalpha;
+        }
+        return in_q(Jc.row(0) - dx_leg);
+      });
+    }
   }
   if (formulation_.floor_rows) {
     // Heights above the floor (m) of the stick figure's human points and, in

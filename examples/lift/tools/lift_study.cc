@@ -8,7 +8,8 @@
 //              [--lumbar-coupling dynamics|nodes] [--authors-boundary-conditions]
 //              [--data DIR] [--compare-with DIR] [--ipopt-print-level N]
 //              [--guess naive|static] [--starts LIST] [--authors-formulation]
-//              [--no-floor-rows] [--wrist-passive-scale S] [--threads N]
+//              [--no-floor-rows] [--no-box-leg-rows] [--motor-effort-weight W]
+//              [--wrist-passive-scale S] [--threads N]
 //              [--help] [--version]
 //
 // Without --quick or --warm-start it solves the problem from several initial
@@ -72,7 +73,9 @@ struct StudyOptions {
   int ipopt_print_level = -1;              // -1: the solver's default
   bool quick = false, no_plots = false, authors_boundary_conditions = false;
   bool authors_formulation = false, no_floor_rows = false, authors_joint_bounds = false;
+  bool no_box_leg_rows = false;
   double wrist_passive_scale = -1.;  // < 0: the formulation's default
+  double motor_effort_weight = -1.;  // < 0: the formulation's default
   std::vector<std::string> starts;   // empty: kDefaultStarts, or one start with --quick
   std::string start;                 // one start run in this process (the multi-start's child)
   int threads = 0;                   // 0: 2, or 1 per start when starts run concurrently
@@ -127,9 +130,16 @@ void addOptions(CLI::App& app, StudyOptions& o) {
                "the boundary conditions of the authors' solution files");
   app.add_flag("--authors-formulation", o.authors_formulation,
                "the authors' formulation: their boundary rows, the lumbar coupling at the nodes, "
-               "no floor rows, their wrist (passive torque with the exo)");
+               "no floor or box-leg rows, free motor torque, their wrist (passive torque with "
+               "the exo)");
   app.add_flag("--no-floor-rows", o.no_floor_rows,
                "leave out the rows that keep the body and the box above the floor");
+  app.add_flag("--no-box-leg-rows", o.no_box_leg_rows,
+               "leave out the rows that keep the box's rear corners in front of the legs");
+  app.add_option("--motor-effort-weight", o.motor_effort_weight,
+                 "weight of the squared normalised motor torques in the cost, next to the "
+                 "activations' 1 (default 1; 0: the paper's free motor torque)")
+      ->check(cli::nonNegativeNumber());
   app.add_flag("--authors-joint-bounds", o.authors_joint_bounds,
                "the authors' joint-angle bounds instead of the physiological ranges");
   app.add_option("--wrist-passive-scale", o.wrist_passive_scale,
@@ -272,6 +282,8 @@ LiftFormulation formulationOf(const StudyOptions& o, Case which) {
   if (o.lumbar_coupling == "nodes") f.lumbar_coupling_in_dynamics = false;
   if (o.authors_boundary_conditions) f.authors_boundary_conditions = true;
   if (o.no_floor_rows) f.floor_rows = false;
+  if (o.no_box_leg_rows) f.box_leg_rows = false;
+  if (o.motor_effort_weight >= 0.) f.motor_effort_weight = o.motor_effort_weight;
   if (o.authors_joint_bounds) f.physiological_ranges = false;
   if (o.wrist_passive_scale >= 0.) f.wrist_passive_scale = o.wrist_passive_scale;
   return f;
@@ -631,6 +643,8 @@ ValidityReport writeResults(const Study& study, const ocp::ShootingTrajectory& t
   const LiftFormulation& f = study.settings.formulation;
   JsonObject formulation;
   formulation.add("floor_rows", f.floor_rows)
+      .add("box_leg_rows", f.box_leg_rows)
+      .add("motor_effort_weight", f.motor_effort_weight)
       .add("physiological_ranges", f.physiological_ranges)
       .add("authors_boundary_conditions", f.authors_boundary_conditions)
       .add("lumbar_coupling_in_dynamics", f.lumbar_coupling_in_dynamics)

@@ -55,7 +55,7 @@ struct Coordinates {
 
 /// Body-fixed points of §2.4 and §3 (body coordinates, m; y = 0).
 namespace points {
-extern const Vector3d heel, toe, grip, proximal_metacarpal;      // foot, foot, hand, hand
+extern const Vector3d heel, toe, grip, proximal_metacarpal;  // foot, foot, hand, hand
 /// The hand's point of the phase-2 contact with the handle: the grip point
 /// as the authors' model file rounds it, (0.027, -0.079) m. Their phase-2
 /// hand forces are reproduced only with it (0.3 mm from `grip`, which their
@@ -63,7 +63,9 @@ extern const Vector3d heel, toe, grip, proximal_metacarpal;      // foot, foot, 
 extern const Vector3d grip_contact;
 extern const Vector3d pelvis_strap, thigh_strap, trunk_strap;    // pelvis, thigh, upper trunk
 extern const Vector3d box_com, box_bottom, box_top, box_handle;  // box
-extern const Vector3d torso_module_strap;                        // torso module (§4.3)
+/// The box outline's corners on the side that faces the lifter (box x < 0).
+extern const Vector3d box_rear_bottom, box_rear_top;
+extern const Vector3d torso_module_strap;  // torso module (§4.3)
 }  // namespace points
 
 /// Rows of one phase's constraint set (-1 where absent). Rows are in the

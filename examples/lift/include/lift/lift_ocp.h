@@ -12,6 +12,7 @@
 
 #include <ocp/multiple_shooting.h>
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -51,6 +52,24 @@ struct LiftFormulation {
   /// these rows; from the naive guess a gradient solver then lowers the box
   /// through the floor in phase 3. false: the authors' rows only.
   bool floor_rows = true;
+  /// Rows that keep the box in front of the legs, beyond the paper: in
+  /// phases 2 and 3, the box's two rear corners stay at least
+  /// kBoxLegClearance in front of the leg's outline at their height, the
+  /// polyline toe - ankle - knee - hip (sagittal x at the corner's z,
+  /// interpolated linearly; the toe's x below the toe, the hip's above the
+  /// hip). The authors' clearance rows (knee and hip behind the box's rear
+  /// face, in box axes) leave the ankle, the foot and the shank's length free,
+  /// so a tilted box corner can pass through the shins or over the toes.
+  /// false: the authors' rows only.
+  bool box_leg_rows = true;
+  /// Weight w of the exoskeleton motors in the cost: the running cost is
+  /// 1/4 (sum of the 18 squared activations + w sum of the 2 squared motor
+  /// controls), the controls being the motor torques over their bounds. With
+  /// w = 1 a motor's normalised torque costs what a torque generator's
+  /// activation does; with w = 0 (the paper) motor torque is free, and the
+  /// optimum keeps a motor on its bound wherever the human needs more torque
+  /// than the motor gives. Ignored without the exo.
+  double motor_effort_weight = 1.;
   /// The joint-angle bounds narrowed to the physiological ranges of
   /// validity.h (physiologicalRanges) where the authors' bounds (§7.6) are
   /// wider: hip flexion 130 deg, neck 55 deg, wrist ulnar deviation 40 deg, ...
@@ -63,14 +82,26 @@ struct LiftFormulation {
 };
 
 /// The authors' formulation of a case, as their converged solutions show it:
-/// their node rows, the lumbar coupling as a node row, no floor rows, the
-/// joint bounds of §7.6, and their wrist (passive torque in the exo solution
-/// only).
+/// their node rows, the lumbar coupling as a node row, no floor or box-leg
+/// rows, the joint bounds of §7.6, free motor torque, and their wrist
+/// (passive torque in the exo solution only).
 LiftFormulation authorsFormulation(Case which);
 
 /// The independent coordinates of the compact formulation (indices into q):
 /// hip, knee, ankle, lumbar 1, neck, shoulder, elbow, wrist.
 std::vector<int> compactIndependentCoordinates(const Coordinates& c);
+
+/// The least distance (m) of the box's rear corners in front of the leg's
+/// outline of joint centres (LiftFormulation::box_leg_rows): the soft tissue
+/// of the shin, a few centimetres, taken as 2 cm.
+constexpr double kBoxLegClearance = 0.02;
+
+/// The distances (m, world x) of the box's rear bottom and rear top corners in
+/// front of the leg outline toe - ankle - knee - hip at each corner's height
+/// (LiftFormulation::box_leg_rows) at the pose q; negative: the corner is
+/// behind the outline, inside the legs. The box rows require them to be at
+/// least kBoxLegClearance in phases 2 and 3.
+std::array<double, 2> boxLegClearances(LiftModel& lift, const VectorNd& q);
 
 /// Grid and tolerances of the study.
 struct LiftOcpSettings {
