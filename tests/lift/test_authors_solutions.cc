@@ -221,18 +221,9 @@ TEST(AuthorsSolution, AuthorsVariantRowsHoldAtTheExoSolution) {
 /// The validity checks of a solution of `nlp`'s problem, sampled 10 times per interval.
 ValidityReport validityOf(AuthorsNlp& nlp, const ocp::ShootingTrajectory& t) {
   std::vector<SolutionSample> samples;
-  for (int k = 0; k < nlp.problem.intervalCount(); ++k) {
-    const int phase = nlp.problem.nodeInfo(k, t.durations).phase;
-    const auto states = nlp.problem.integrateInterval(t, k, 10);
-    for (int i = 0; i < 10; ++i) {
-      const double w = i / 10.;
-      const VectorNd& x = states[static_cast<size_t>(i)].second;
-      const int n = static_cast<int>(x.size() / 2);
-      samples.push_back({states[static_cast<size_t>(i)].first, phase, x.head(n), x.tail(n),
-                         (1. - w) * t.controls[static_cast<size_t>(k)] +
-                             w * t.controls[static_cast<size_t>(k) + 1]});
-    }
-  }
+  const int n = nlp.system.stateSize() / 2;
+  for (const ocp::MultipleShootingProblem::Sample& s : nlp.problem.denseSamples(t, 10))
+    samples.push_back({s.time, s.phase, s.x.head(n), s.x.tail(n), s.u});
   NodeBounds b;
   b.states = t.states, b.controls = t.controls, b.durations = t.durations;
   const ocp::NodeInfo info = nlp.problem.nodeInfo(1, t.durations);
@@ -298,6 +289,22 @@ TEST(AuthorsSolution, BoxLegRowsHoldForTheExoSolutionAndCatchTheHumanOnlyShank) 
       EXPECT_GT(lowest, kBoxLegClearance);
     else
       EXPECT_LT(lowest, 0.);
+  }
+}
+
+// Nothing in the authors' formulation ties the head to the task: their
+// optimum tucks the head until the box is 72 degrees (human-only) and 71
+// (exo) above the head's x axis, about 118 degrees from the line of sight the
+// recorded subject keeps it near, far outside the default formulation's band.
+TEST(AuthorsSolution, TheirHeadLeavesTheBoxOutOfView) {
+  for (Case which : {Case::HumanOnly, Case::WithExo}) {
+    AuthorsNlp nlp(which);
+    LiftModel lift(which);
+    const int n = static_cast<int>(lift.dofCount());
+    double lowest = 1e9;
+    for (const VectorNd& x : nlp.solution.trajectory.states)
+      lowest = std::min(lowest, boxGazeAngle(lift, x.head(n)));
+    EXPECT_LT(lowest, kGazeLineOfSight - kGazeHalfAngle - 80. * M_PI / 180.) << caseName(which);
   }
 }
 

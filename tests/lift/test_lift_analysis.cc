@@ -2,6 +2,7 @@
 // the recorded lift and the forward simulation of the lift model.
 #include "error_message.h"
 #include "lift/analysis.h"
+#include "lift/lift_ocp.h"
 #include "lift/simulation.h"
 #include "lift/stoop2.h"
 
@@ -9,6 +10,7 @@
 #include <ocp/rkf45.h>
 #include <rbdl/rbdl_errors.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -133,6 +135,24 @@ TEST(Stoop2, TrialLoadsAndMapsOntoTheLumpedModel) {
   // A missing file of the trial is named.
   EXPECT_TRUE(contains(errorMessage([] { loadStoop2("/nonexistent"); }),
                        "cannot open '/nonexistent/time_stoop2.csv'"));
+}
+
+// The gaze rows' line of sight is the recorded subject's: the box's direction
+// from the eyes, over the whole recorded lift, averages kGazeLineOfSight and
+// stays inside the rows' band with more than 8 degrees to spare at each end.
+TEST(Stoop2, TheRecordedSubjectKeepsTheBoxInViewAsTheGazeRowsRequire) {
+  ASSERT_TRUE(haveTrial()) << kTrial << " not found";
+  const Stoop2Trial trial = loadStoop2(kTrial);
+  LiftModel human(Case::HumanOnly);
+  double sum = 0., lowest = 1e9, highest = -1e9;
+  for (int row = 0; row < trial.rows(); ++row) {
+    const double angle = boxGazeAngle(human, trial.lumpedQ(row));
+    sum += angle, lowest = std::min(lowest, angle), highest = std::max(highest, angle);
+  }
+  const double deg = M_PI / 180.;
+  EXPECT_NEAR(sum / trial.rows(), kGazeLineOfSight, 0.5 * deg);
+  EXPECT_GT(lowest, kGazeLineOfSight - kGazeHalfAngle + 8. * deg);
+  EXPECT_LT(highest, kGazeLineOfSight + kGazeHalfAngle - 8. * deg);
 }
 
 // stoop2 README §7, "Lumped model" column, and the authors' figures from the files.

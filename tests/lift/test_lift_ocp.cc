@@ -21,6 +21,7 @@ TEST(LiftOcp, RowsPerNodeFollowTheSpec) {
   authors_code.lumbar_coupling_in_dynamics = false;
   authors_code.floor_rows = false;
   authors_code.box_leg_rows = false;
+  authors_code.gaze_rows = false;
   const LiftShootingSystem human(Case::HumanOnly, settings.intervals, authors_code);
   ocp::MultipleShootingProblem problem(human, liftPhases(settings));
   ASSERT_EQ(problem.nodeCount(), 43);
@@ -48,16 +49,17 @@ TEST(LiftOcp, RowsPerNodeFollowTheSpec) {
   LiftFormulation coupled_formulation;
   coupled_formulation.floor_rows = false;
   coupled_formulation.box_leg_rows = false;
+  coupled_formulation.gaze_rows = false;
   const LiftShootingSystem coupled(Case::HumanOnly, settings.intervals, coupled_formulation);
   for (int node : {0, 5, 15, 20, 27, 42})
     EXPECT_EQ(rows_of(coupled, node), rows(node) + (node == 0 || node == 42 ? 1 : 0)) << node;
   // The default adds the floor rows: 11 human points at every node (ankle up
-  // to the grip point), and the box's 2 bottom corners in phase 3; and the
-  // box's 2 rear corners against the legs in phases 2 and 3.
+  // to the grip point), and the box's 2 bottom corners in phase 3; the box's
+  // 2 rear corners against the legs in phases 2 and 3; the gaze row everywhere.
   const LiftShootingSystem valid(Case::HumanOnly, settings.intervals);
   for (int node : {0, 5, 15, 20, 27, 42})
     EXPECT_EQ(rows_of(valid, node),
-              rows_of(coupled, node) + 11 + (node >= 27 ? 2 : 0) + (node >= 15 ? 2 : 0))
+              rows_of(coupled, node) + 11 + (node >= 27 ? 2 : 0) + (node >= 15 ? 2 : 0) + 1)
         << node;
   // The authors' rows: the 6 phase-1 constraint velocities (feet, box) at the
   // start, no lumbar coupling there; box z, pelvis x and pitch rates and the

@@ -124,12 +124,38 @@ std::array<double, 2> boxLegClearances(LiftModel& lift, const VectorNd& q) {
   return clearance;
 }
 
+const Vector3d kEyes(0.09, 0., 0.13);
+
+namespace {
+
+/// The head's pitch in the world: the sum of the pitch coordinates from the
+/// pelvis up (every joint of the planar chain turns about y).
+double headPitch(const Coordinates& c, const VectorNd& q) {
+  return q[c.pelvis_pitch] + q[c.lumbar1] + q[c.lumbar2] + q[c.neck];
+}
+
+/// The angle of the box's direction d = box - eyes (world x, z) below the head's x axis.
+double gazeAngle(const Vector3d& d, double head_pitch) {
+  return -std::atan2(d.z(), d.x()) - head_pitch;
+}
+
+}  // namespace
+
+double boxGazeAngle(LiftModel& lift, const VectorNd& q) {
+  Model& m = lift.mutableModel();
+  // Two statements: the first call updates the kinematics the second reads.
+  const Vector3d box = CalcBodyToBaseCoordinates(m, q, lift.box, points::box_com, true);
+  const Vector3d d = box - CalcBodyToBaseCoordinates(m, q, lift.head, kEyes, false);
+  return gazeAngle(d, headPitch(lift.coordinates(), q));
+}
+
 LiftFormulation authorsFormulation(Case which) {
   LiftFormulation f;
   f.lumbar_coupling_in_dynamics = false;
   f.authors_boundary_conditions = true;
   f.floor_rows = false;
   f.box_leg_rows = false;
+  f.gaze_rows = false;
   f.motor_effort_weight = 0.;
   f.physiological_ranges = false;
   f.wrist_passive_scale = which == Case::WithExo ? 1. : 0.;
@@ -523,8 +549,9 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
     const double th = values ? s->q[c.box_pitch] : 0.;
     const auto clearance = [&](unsigned int body, const Vector3d& body_point,
                                const Vector3d& box_point, bool update) {
-      const Vector3d gap = CalcBodyToBaseCoordinates(m, s->q, lift_.box, box_point, update) -
-                           CalcBodyToBaseCoordinates(m, s->q, body, body_point, false);
+      // Two statements: the first call may update the kinematics the second reads.
+      const Vector3d box = CalcBodyToBaseCoordinates(m, s->q, lift_.box, box_point, update);
+      const Vector3d gap = box - CalcBodyToBaseCoordinates(m, s->q, body, body_point, false);
       return std::cos(th) * gap.x() - std::sin(th) * gap.z();
     };
     const auto clearance_gradient = [&](unsigned int body, const Vector3d& body_point,
@@ -574,6 +601,25 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
         return in_q(Jc.row(0) - dx_leg);
       });
     }
+  }
+  if (formulation_.gaze_rows) {
+    // The box within kGazeHalfAngle of the line of sight (boxGazeAngle).
+    Vector3d d = Vector3d::Zero();
+    if (values) {
+      const Vector3d box = CalcBodyToBaseCoordinates(m, s->q, lift_.box, points::box_com, true);
+      d = box - CalcBodyToBaseCoordinates(m, s->q, lift_.head, kEyes, false);
+    }
+    add(values ? gazeAngle(d, headPitch(c, s->q)) : 0., kGazeLineOfSight - kGazeHalfAngle,
+        kGazeLineOfSight + kGazeHalfAngle, 0.1, [&] {
+          const MatrixNd Jd =
+              point_jacobian(lift_.box, points::box_com) - point_jacobian(lift_.head, kEyes);
+          // d atan2(dz, dx) = (dx d(dz) - dz d(dx)) / |d|^2
+          Gradient g =
+              in_q(-(d.x() * Jd.row(2) - d.z() * Jd.row(0)) / (d.x() * d.x() + d.z() * d.z()));
+          for (int j : {c.pelvis_pitch, c.lumbar1, c.lumbar2, c.neck})
+            g[j] -= 1.;
+          return g;
+        });
   }
   if (formulation_.floor_rows) {
     // Heights above the floor (m) of the stick figure's human points and, in

@@ -8,7 +8,8 @@
 //              [--lumbar-coupling dynamics|nodes] [--authors-boundary-conditions]
 //              [--data DIR] [--compare-with DIR] [--ipopt-print-level N]
 //              [--guess naive|static] [--starts LIST] [--authors-formulation]
-//              [--no-floor-rows] [--no-box-leg-rows] [--motor-effort-weight W]
+//              [--no-floor-rows] [--no-box-leg-rows] [--no-gaze-rows]
+//              [--motor-effort-weight W]
 //              [--wrist-passive-scale S] [--threads N]
 //              [--help] [--version]
 //
@@ -60,6 +61,9 @@ extern char** environ;
 namespace {
 
 const double kDeg = 180. / M_PI;
+/// Dense samples of a solution for the outputs and the validity checks: each
+/// interval integrated from its node, this many samples per interval.
+constexpr int kSamples = 10;
 
 /// Every command-line choice of a study; `addOptions` declares them all, so a
 /// new option is one member here and one line there.
@@ -73,7 +77,7 @@ struct StudyOptions {
   int ipopt_print_level = -1;              // -1: the solver's default
   bool quick = false, no_plots = false, authors_boundary_conditions = false;
   bool authors_formulation = false, no_floor_rows = false, authors_joint_bounds = false;
-  bool no_box_leg_rows = false;
+  bool no_box_leg_rows = false, no_gaze_rows = false;
   double wrist_passive_scale = -1.;  // < 0: the formulation's default
   double motor_effort_weight = -1.;  // < 0: the formulation's default
   std::vector<std::string> starts;   // empty: kDefaultStarts, or one start with --quick
@@ -128,14 +132,17 @@ void addOptions(CLI::App& app, StudyOptions& o) {
       ->check(cli::oneOf({"dynamics", "nodes"}));
   app.add_flag("--authors-boundary-conditions", o.authors_boundary_conditions,
                "the boundary conditions of the authors' solution files");
-  app.add_flag("--authors-formulation", o.authors_formulation,
-               "the authors' formulation: their boundary rows, the lumbar coupling at the nodes, "
-               "no floor or box-leg rows, free motor torque, their wrist (passive torque with "
-               "the exo)");
+  app.add_flag(
+      "--authors-formulation", o.authors_formulation,
+      "the authors' formulation: their boundary rows, the lumbar coupling at the nodes, "
+      "no floor, box-leg or gaze rows, free motor torque, their wrist (passive torque with "
+      "the exo)");
   app.add_flag("--no-floor-rows", o.no_floor_rows,
                "leave out the rows that keep the body and the box above the floor");
   app.add_flag("--no-box-leg-rows", o.no_box_leg_rows,
                "leave out the rows that keep the box's rear corners in front of the legs");
+  app.add_flag("--no-gaze-rows", o.no_gaze_rows,
+               "leave out the rows that keep the box in the lifter's view");
   app.add_option("--motor-effort-weight", o.motor_effort_weight,
                  "weight of the squared normalised motor torques in the cost, next to the "
                  "activations' 1 (default 1; 0: the paper's free motor torque)")
@@ -283,6 +290,7 @@ LiftFormulation formulationOf(const StudyOptions& o, Case which) {
   if (o.authors_boundary_conditions) f.authors_boundary_conditions = true;
   if (o.no_floor_rows) f.floor_rows = false;
   if (o.no_box_leg_rows) f.box_leg_rows = false;
+  if (o.no_gaze_rows) f.gaze_rows = false;
   if (o.motor_effort_weight >= 0.) f.motor_effort_weight = o.motor_effort_weight;
   if (o.authors_joint_bounds) f.physiological_ranges = false;
   if (o.wrist_passive_scale >= 0.) f.wrist_passive_scale = o.wrist_passive_scale;
@@ -483,23 +491,13 @@ std::optional<JsonObject> authorsComparison(const Study& study, const ocp::Shoot
     for (const std::string& n : names)
       header.push_back(prefix + n);
   std::vector<std::vector<double>> rows;
-  constexpr int kSamples = 10;
-  for (int k = 0; k < problem.intervalCount(); ++k) {
-    const ocp::NodeInfo info = problem.nodeInfo(k, a.trajectory.durations);
-    const auto states = problem.integrateInterval(a.trajectory, k, kSamples);
-    for (int i = 0; i <= kSamples; ++i) {
-      if (i == kSamples && k + 1 < problem.intervalCount()) break;
-      const double w = static_cast<double>(i) / kSamples;
-      const VectorNd u = (1. - w) * a.trajectory.controls[static_cast<size_t>(k)] +
-                         w * a.trajectory.controls[static_cast<size_t>(k) + 1];
-      const LiftNodeState s =
-          system.accelerations(info.phase, states[static_cast<size_t>(i)].second, u);
-      std::vector<double> row = {states[static_cast<size_t>(i)].first,
-                                 static_cast<double>(info.phase + 1)};
-      row.insert(row.end(), s.q.data(), s.q.data() + s.q.size());
-      row.insert(row.end(), s.tau.data(), s.tau.data() + s.tau.size());
-      rows.push_back(row);
-    }
+  for (const ocp::MultipleShootingProblem::Sample& sample :
+       problem.denseSamples(a.trajectory, kSamples)) {
+    const LiftNodeState s = system.accelerations(sample.phase, sample.x, sample.u);
+    std::vector<double> row = {sample.time, static_cast<double>(sample.phase + 1)};
+    row.insert(row.end(), s.q.data(), s.q.data() + s.q.size());
+    row.insert(row.end(), s.tau.data(), s.tau.data() + s.tau.size());
+    rows.push_back(row);
   }
   writeCsv(out.file("authors.csv"), header, rows);
   // Node by node (the same grid: the same phase-normalised times).
@@ -567,8 +565,6 @@ ValidityReport writeResults(const Study& study, const ocp::ShootingTrajectory& t
     force_rows.push_back(frow);
   }
 
-  // Dense samples: each interval integrated from its node, `kSamples` per interval.
-  constexpr int kSamples = 10;
   double peak_lumbar = -1e9, peak_l5s1 = 0., peak_knee = -1e9, peak_hip = -1e9,
          peak_knee_torque = 0., hip_motor_min = 1e9, hip_motor_max = -1e9, lumbar_motor_min = 1e9,
          lumbar_motor_max = -1e9, hip_motor_speed = 0., hip_motor_torque = 0.,
@@ -584,52 +580,45 @@ ValidityReport writeResults(const Study& study, const ocp::ShootingTrajectory& t
     trajectory_header.insert(trajectory_header.end(), {"px_" + p.name, "pz_" + p.name});
   std::vector<std::vector<double>> trajectory_rows;
   std::vector<SolutionSample> samples;
-  for (int k = 0; k < problem.intervalCount(); ++k) {
-    const ocp::NodeInfo info = problem.nodeInfo(k, t.durations);
-    const auto states = full_problem.integrateInterval(t, k, kSamples);
-    const bool last_interval = k + 1 == problem.intervalCount();
-    for (int j = 0; j <= kSamples; ++j) {
-      if (j == kSamples && !last_interval) break;  // the next interval's first sample
-      const double w = static_cast<double>(j) / kSamples;
-      const VectorNd& x = states[static_cast<size_t>(j)].second;
-      const VectorNd u = (1. - w) * t.controls[static_cast<size_t>(k)] +
-                         w * t.controls[static_cast<size_t>(k) + 1];
-      const LiftNodeState s = evaluator.evaluateNode(info.phase, x, u);
-      const double time = states[static_cast<size_t>(j)].first;
-      samples.push_back({time, info.phase, s.q, s.qdot, u});
-      const PhaseForces& f = s.forces;
-      std::vector<double> row = {time, static_cast<double>(info.phase + 1)};
-      row.insert(row.end(), x.data(), x.data() + nx);
-      row.insert(row.end(), u.data(), u.data() + nu);
-      appendTorquesAndForces(s, row);
-      for (size_t p = 0; p < stick.size(); ++p) {
-        const Vector3d r3 =
-            CalcBodyToBaseCoordinates(km, s.q, stick[p].body, stick[p].point, p == 0);
-        row.insert(row.end(), {r3.x(), r3.z()});
-      }
-      trajectory_rows.push_back(row);
-      peak_lumbar = std::max(peak_lumbar, (s.q[c.lumbar1] + s.q[c.lumbar2]) * kDeg);
-      peak_l5s1 = std::min(peak_l5s1, l5s1Moment(evaluator, info.phase, s));
-      peak_knee = std::max(peak_knee, s.q[c.knee] * kDeg);
-      peak_hip = std::max(peak_hip, -s.q[c.hip] * kDeg);
-      if (std::fabs(s.tau[c.knee]) > std::fabs(peak_knee_torque)) peak_knee_torque = s.tau[c.knee];
-      if (lift.hasExo()) {
-        hip_motor_min = std::min(hip_motor_min, s.q[c.exo_hip_motor]);
-        hip_motor_max = std::max(hip_motor_max, s.q[c.exo_hip_motor]);
-        lumbar_motor_min = std::min(lumbar_motor_min, s.q[c.exo_lumbar_motor]);
-        lumbar_motor_max = std::max(lumbar_motor_max, s.q[c.exo_lumbar_motor]);
-        hip_motor_speed = std::max(hip_motor_speed, std::fabs(s.qdot[c.exo_hip_motor]) * kDeg);
-        const double th = kExoMotorPeakTorque * u[LiftMuscles::kMtgCount];
-        const double tl = kExoMotorPeakTorque * u[LiftMuscles::kMtgCount + 1];
-        if (std::fabs(th) > std::fabs(hip_motor_torque)) hip_motor_torque = th;
-        if (std::fabs(tl) > std::fabs(lumbar_motor_torque)) lumbar_motor_torque = tl;
-        for (int w3 = 0; w3 < 3; ++w3) {
-          PlanarWrench& p = peak_interaction[static_cast<size_t>(w3)];
-          const PlanarWrench& v = f.exo_interaction[static_cast<size_t>(w3)];
-          if (std::fabs(v.fx) > std::fabs(p.fx)) p.fx = v.fx;
-          if (std::fabs(v.fz) > std::fabs(p.fz)) p.fz = v.fz;
-          if (std::fabs(v.my) > std::fabs(p.my)) p.my = v.my;
-        }
+  for (const ocp::MultipleShootingProblem::Sample& sample :
+       full_problem.denseSamples(t, kSamples)) {
+    const VectorNd& x = sample.x;
+    const VectorNd& u = sample.u;
+    const double time = sample.time;
+    const int phase = sample.phase;
+    const LiftNodeState s = evaluator.evaluateNode(phase, x, u);
+    samples.push_back({time, phase, s.q, s.qdot, u});
+    const PhaseForces& f = s.forces;
+    std::vector<double> row = {time, static_cast<double>(phase + 1)};
+    row.insert(row.end(), x.data(), x.data() + nx);
+    row.insert(row.end(), u.data(), u.data() + nu);
+    appendTorquesAndForces(s, row);
+    for (size_t p = 0; p < stick.size(); ++p) {
+      const Vector3d r3 = CalcBodyToBaseCoordinates(km, s.q, stick[p].body, stick[p].point, p == 0);
+      row.insert(row.end(), {r3.x(), r3.z()});
+    }
+    trajectory_rows.push_back(row);
+    peak_lumbar = std::max(peak_lumbar, (s.q[c.lumbar1] + s.q[c.lumbar2]) * kDeg);
+    peak_l5s1 = std::min(peak_l5s1, l5s1Moment(evaluator, phase, s));
+    peak_knee = std::max(peak_knee, s.q[c.knee] * kDeg);
+    peak_hip = std::max(peak_hip, -s.q[c.hip] * kDeg);
+    if (std::fabs(s.tau[c.knee]) > std::fabs(peak_knee_torque)) peak_knee_torque = s.tau[c.knee];
+    if (lift.hasExo()) {
+      hip_motor_min = std::min(hip_motor_min, s.q[c.exo_hip_motor]);
+      hip_motor_max = std::max(hip_motor_max, s.q[c.exo_hip_motor]);
+      lumbar_motor_min = std::min(lumbar_motor_min, s.q[c.exo_lumbar_motor]);
+      lumbar_motor_max = std::max(lumbar_motor_max, s.q[c.exo_lumbar_motor]);
+      hip_motor_speed = std::max(hip_motor_speed, std::fabs(s.qdot[c.exo_hip_motor]) * kDeg);
+      const double th = kExoMotorPeakTorque * u[LiftMuscles::kMtgCount];
+      const double tl = kExoMotorPeakTorque * u[LiftMuscles::kMtgCount + 1];
+      if (std::fabs(th) > std::fabs(hip_motor_torque)) hip_motor_torque = th;
+      if (std::fabs(tl) > std::fabs(lumbar_motor_torque)) lumbar_motor_torque = tl;
+      for (int w3 = 0; w3 < 3; ++w3) {
+        PlanarWrench& p = peak_interaction[static_cast<size_t>(w3)];
+        const PlanarWrench& v = f.exo_interaction[static_cast<size_t>(w3)];
+        if (std::fabs(v.fx) > std::fabs(p.fx)) p.fx = v.fx;
+        if (std::fabs(v.fz) > std::fabs(p.fz)) p.fz = v.fz;
+        if (std::fabs(v.my) > std::fabs(p.my)) p.my = v.my;
       }
     }
   }
@@ -644,6 +633,7 @@ ValidityReport writeResults(const Study& study, const ocp::ShootingTrajectory& t
   JsonObject formulation;
   formulation.add("floor_rows", f.floor_rows)
       .add("box_leg_rows", f.box_leg_rows)
+      .add("gaze_rows", f.gaze_rows)
       .add("motor_effort_weight", f.motor_effort_weight)
       .add("physiological_ranges", f.physiological_ranges)
       .add("authors_boundary_conditions", f.authors_boundary_conditions)

@@ -625,5 +625,29 @@ std::vector<std::pair<double, VectorNd>> MultipleShootingProblem::integrateInter
   return out;
 }
 
+std::vector<MultipleShootingProblem::Sample> MultipleShootingProblem::denseSamples(
+    const ShootingTrajectory& t, int per_interval) const {
+  if (per_interval < 1) {
+    std::ostringstream msg;
+    msg << "denseSamples: expected at least 1 sample per interval, got " << per_interval;
+    throw RigidBodyDynamics::Errors::RBDLInvalidParameterError(msg.str());
+  }
+  std::vector<Sample> samples;
+  for (int k = 0; k < intervalCount(); ++k) {
+    const int phase = phaseOfInterval(k);
+    const auto states = integrateInterval(t, k, per_interval);
+    const bool last = k + 1 == intervalCount();
+    for (int i = 0; i <= per_interval; ++i) {
+      if (i == per_interval && !last) break;  // the next interval's first sample
+      const double w = static_cast<double>(i) / per_interval;
+      samples.push_back({states[static_cast<size_t>(i)].first, phase,
+                         states[static_cast<size_t>(i)].second,
+                         (1. - w) * t.controls[static_cast<size_t>(k)] +
+                             w * t.controls[static_cast<size_t>(k) + 1]});
+    }
+  }
+  return samples;
+}
+
 }  // namespace ocp
 }  // namespace sinew

@@ -13,6 +13,7 @@
 #include <ocp/multiple_shooting.h>
 
 #include <array>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -62,6 +63,15 @@ struct LiftFormulation {
   /// so a tilted box corner can pass through the shins or over the toes.
   /// false: the authors' rows only.
   bool box_leg_rows = true;
+  /// Rows that keep the box in the lifter's view, beyond the paper: at every
+  /// node the direction from the eyes to the box's centre lies within
+  /// kGazeHalfAngle of the line of sight, kGazeLineOfSight below the head's x
+  /// axis (both in the sagittal plane). Without them nothing ties the head to
+  /// the task: the cost uses the head as a counterweight and tucks it into
+  /// full flexion (the box up to 105 degrees from the line of sight, behind
+  /// the eyes), where the recorded subject extends the neck to keep the box in
+  /// view. false: no gaze rows (the authors').
+  bool gaze_rows = true;
   /// Weight w of the exoskeleton motors in the cost: the running cost is
   /// 1/4 (sum of the 18 squared activations + w sum of the 2 squared motor
   /// controls), the controls being the motor torques over their bounds. With
@@ -102,6 +112,22 @@ constexpr double kBoxLegClearance = 0.02;
 /// behind the outline, inside the legs. The box rows require them to be at
 /// least kBoxLegClearance in phases 2 and 3.
 std::array<double, 2> boxLegClearances(LiftModel& lift, const VectorNd& q);
+
+/// The eyes in the head's frame (m): about 0.13 m above the neck joint (C7)
+/// and 0.09 m in front of it, for the head segment of §2 (0.24 m vertex-C7).
+extern const Vector3d kEyes;
+/// The line of sight's angle below the head's x axis (rad): the mean, over
+/// the recorded lift, of the box's direction from the eyes (46 degrees; the
+/// recorded range is 26-68 degrees).
+constexpr double kGazeLineOfSight = 46. * M_PI / 180.;
+/// How far the box may be from the line of sight (rad): 30 degrees, a
+/// comfortable rotation of the eyes in the orbit; beyond it people turn the head.
+constexpr double kGazeHalfAngle = 30. * M_PI / 180.;
+
+/// The angle (rad) of the box's centre below the head's x axis, seen from the
+/// eyes (kEyes), in the sagittal plane, at the pose q (the gaze rows keep it
+/// within kGazeHalfAngle of kGazeLineOfSight).
+double boxGazeAngle(LiftModel& lift, const VectorNd& q);
 
 /// Grid and tolerances of the study.
 struct LiftOcpSettings {

@@ -120,6 +120,18 @@ class MultipleShootingProblem : public NlpProblem {
   std::vector<std::pair<double, VectorNd>> integrateInterval(const ShootingTrajectory& trajectory,
                                                              int interval, int samples) const;
 
+  /// One sample of a trajectory between its nodes.
+  struct Sample {
+    double time;  ///< s
+    int phase;    ///< 0-based
+    VectorNd x;   ///< the integrated state
+    VectorNd u;   ///< the piecewise-linear control there
+  };
+  /// The whole trajectory sampled `per_interval` times per interval (the
+  /// node itself first, then evenly in time), and the last node: the
+  /// integrated states of integrateInterval with their controls.
+  std::vector<Sample> denseSamples(const ShootingTrajectory& trajectory, int per_interval) const;
+
   // NlpProblem
   int variableCount() const override { return variable_count_; }
   int constraintCount() const override { return constraint_count_; }
