@@ -164,10 +164,11 @@ void ContactConstraint::calcConstraintForcesData(
   constraintBodiesOutput.resize(2);
   constraintBodyFramesOutput.resize(2);
   constraintForcesOutput.resize(2);
-  // The ground's force acts at the contact point (base coordinates).
+  // As RBDL 3.3.1: the ground's share is the pure force -f in the ground frame (base
+  // orientation, at the ground point, the base origin); RBDL programs read it there.
   const Vector3d p = CalcBodyToBaseCoordinates<double>(model, data, Q, bodyIds[0], bodyFrames[0].r,
                                                        updateKinematics);
-  constraintBodyFramesOutput[1] = SpatialTransform(Matrix3d::Identity(), p);
+  constraintBodyFramesOutput[1] = SpatialTransform(Matrix3d::Identity(), groundPoint);
   if (resolveAllInRootFrame) {
     constraintBodiesOutput = {0, 0};
     constraintBodyFramesOutput[0] = SpatialTransform(Matrix3d::Identity(), p);

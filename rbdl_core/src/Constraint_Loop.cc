@@ -1,7 +1,9 @@
 // Sinew: loop constraints (Featherstone chapter 8). Each row constrains the
 // relative spatial velocity of frame S (successor) with respect to frame P
 // (predecessor) along one axis fixed in P; velocities are taken at the two
-// frame origins, in base orientation.
+// frame origins, in base orientation. The axes are carried into base
+// coordinates as RBDL 3.3.1 carries them (see rbdlAxis), so that G, gamma, the
+// velocity errors and the multipliers are RBDL's.
 #include "rbdl/Constraint_Loop.h"
 
 #include <sstream>
@@ -32,12 +34,26 @@ SpatialVector turned(const Vector3d& w, const SpatialVector& a) {
   return out;
 }
 
-/// A P-frame axis [w; v] in base orientation: [R w; R v].
-SpatialVector axisInBase(const SpatialTransform& P, const SpatialVector& axis) {
+/// A P-frame axis T = [w; v] in base coordinates as RBDL 3.3.1 has it (the Pluecker
+/// transform (E_P, r_P) applied to T): [E w; E (v - r x w)] with E rotating P coordinates
+/// into base coordinates and r the origin of P in base coordinates. The r x w term mixes
+/// the origin of P into the linear part of rotational axes; RBDL programs rely on the
+/// resulting rows and multipliers, so Sinew keeps them.
+SpatialVector rbdlAxis(const SpatialTransform& P, const SpatialVector& axis) {
+  const Vector3d w = axis.head<3>();
   SpatialVector a;
-  a.head<3>() = P.E * axis.head<3>();
-  a.tail<3>() = P.E * axis.tail<3>();
+  a.head<3>() = P.E * w;
+  a.tail<3>() = P.E * (Vector3d(axis.tail<3>()) - P.r.cross(w));
   return a;
+}
+
+/// d rbdlAxis / d q_j for the column [w_j; v_j] of P's 6D point Jacobian: E turns by
+/// [w_j]x and r moves by v_j, so the derivative is turned(w_j, a) - [0; E (v_j x w)].
+SpatialVector rbdlAxisChange(const SpatialTransform& P, const SpatialVector& axis,
+                             const SpatialVector& a, const SpatialVector& jacobianColumn) {
+  SpatialVector da = turned(Vector3d(jacobianColumn.head<3>()), a);
+  da.tail<3>() -= P.E * Vector3d(jacobianColumn.tail<3>()).cross(Vector3d(axis.head<3>()));
+  return da;
 }
 
 }  // namespace
@@ -123,7 +139,7 @@ void LoopConstraint::calcConstraintJacobianData(const Model& model, Data& data, 
   cache.mat6NB -= cache.mat6NA;  // relative velocity S - P
   for (unsigned int i = 0; i < sizeOfConstraint; ++i)
     GSysOutput.row(rowInSystem + i).noalias() =
-        axisInBase(cache.stA, T[i]).transpose() * cache.mat6NB;
+        rbdlAxis(cache.stA, T[i]).transpose() * cache.mat6NB;
 }
 
 void LoopConstraint::calcGammaData(const Model& model, Data& data, const double, const VectorNd& Q,
@@ -140,22 +156,21 @@ void LoopConstraint::calcGammaData(const Model& model, Data& data, const double,
                                                               bodyIds[0], bodyFrames[0].r, false);
   const SpatialVector acc_s = CalcPointAcceleration6D<double>(model, data, Q, QDot, cache.vecNZeros,
                                                               bodyIds[1], bodyFrames[1].r, false);
-  const Vector3d omega_p = vel_p.head<3>();
   for (unsigned int i = 0; i < sizeOfConstraint; ++i) {
-    // d/dt (a . dv) = 0 with the axis a turning with P: adot = [w_P x a_w; w_P x a_v].
-    const SpatialVector axis = axisInBase(cache.stA, T[i]);
-    SpatialVector axis_dot;
-    axis_dot.head<3>() = omega_p.cross(Vector3d(axis.head<3>()));
-    axis_dot.tail<3>() = omega_p.cross(Vector3d(axis.tail<3>()));
-    gammaSysOutput[rowInSystem + i] = -axis.dot(acc_s - acc_p) - axis_dot.dot(vel_s - vel_p);
+    // RBDL 3.3.1's velocity-product term: the axis' rate is the spatial cross product
+    // V_P x a of P's 6D point velocity with the axis (Featherstone eq. 8.30's form).
+    const SpatialVector axis = rbdlAxis(cache.stA, T[i]);
+    gammaSysOutput[rowInSystem + i] =
+        -axis.dot(acc_s - acc_p) - crossm(vel_p, axis).dot(vel_s - vel_p);
   }
 }
 
-// Row i reads G_i qdot = a_i . dV and G_i qdd - gamma_i = a_i . dA + adot_i . dV with
+// Row i reads G_i qdot = a_i . dV and G_i qdd - gamma_i = a_i . dA + c_i . dV with
 // dV = V_S - V_P, dA = A_S - A_P the 6D point velocities and accelerations at the frame
-// origins and adot_i = turned(w_P, a_i). The axis a_i turns with P: a change of q_j turns
-// it about w_j, the angular part of column j of P's Jacobian J_P (zero off P's path).
-// G^T lambda = J_S^T W - J_P^T W with the wrench W = sum_i lambda_i a_i turning likewise.
+// origins, a_i = rbdlAxis(P, T_i) and c_i = V_P x a_i (crossm). A change of q_j turns and
+// moves P by column j of P's Jacobian J_P (zero off P's path), which changes a_i by
+// rbdlAxisChange; c_i changes with V_P and with a_i. G^T lambda = J_S^T W - J_P^T W with
+// the wrench W = sum_i lambda_i a_i, which changes likewise.
 void LoopConstraint::calcDerivativesData(const Model& model, Data& data, const double,
                                          const VectorNd& Q, const VectorNd& QDot,
                                          const VectorNd& QDDot, const VectorNd& lambda,
@@ -181,7 +196,6 @@ void LoopConstraint::calcDerivativesData(const Model& model, Data& data, const d
                                                            bodyFrames[1].r, false) -
                            CalcPointAcceleration6D<double>(model, data, Q, QDot, QDDot, bodyIds[0],
                                                            bodyFrames[0].r, false);
-  const Vector3d omega_p = Vp.head<3>();
   // Position error d = [vee of R's skew part; R_P^T (r_S - r_P)] with R = R_P^T R_S: a
   // change of q_j turns R by [u]x R, u = R_P^T (w_S - w_P), whose skew part's vee is
   // (tr(R) I - R) u / 2, and turns R_P^T by -R_P^T [w_P]x.
@@ -194,27 +208,28 @@ void LoopConstraint::calcDerivativesData(const Model& model, Data& data, const d
     derr.col(j) << turn * (Rp.transpose() * (w_s - w_p)),
         Rp.transpose() * (Vector3d(Js.col(j).tail<3>() - Jp.col(j).tail<3>()) - w_p.cross(r_rel));
   }
-  SpatialVector wrench = SpatialVector::Zero();
+  SpatialVector wrench = SpatialVector::Zero(), axis_sum = SpatialVector::Zero();
   for (unsigned int i = 0; i < sizeOfConstraint; ++i) {
     const unsigned int row = rowInSystem + i;
-    const SpatialVector a = axisInBase(cache.stA, T[i]), a_dot = turned(omega_p, a);
+    const SpatialVector a = rbdlAxis(cache.stA, T[i]), c = crossm(Vp, a);
     wrench += lambda[row] * a;
+    axis_sum += lambda[row] * T[i];
     if (positionConstraint[i]) out.derr_dq.row(row).noalias() = T[i].transpose() * derr;
     for (Eigen::Index j = 0; j < n; ++j) {
-      const Vector3d w_j = Jp.col(j).head<3>();
-      const SpatialVector da = turned(w_j, a);
-      const SpatialVector da_dot = turned(Vector3d(dVp.col(j).head<3>()), a) + turned(omega_p, da);
+      const SpatialVector Jp_j = Jp.col(j), Js_j = Js.col(j);
+      const SpatialVector da = rbdlAxisChange(cache.stA, T[i], a, Jp_j);
+      const SpatialVector dc = crossm(SpatialVector(dVp.col(j)), a) + crossm(Vp, da);
       const SpatialVector ddV = dVs.col(j) - dVp.col(j);
       out.dvel_dq(row, j) = da.dot(dV) + a.dot(ddV);
-      out.dacc_dq(row, j) = da.dot(dA) + a.dot(SpatialVector(dAs.col(j) - dAp.col(j))) +
-                            da_dot.dot(dV) + a_dot.dot(ddV);
+      out.dacc_dq(row, j) =
+          da.dot(dA) + a.dot(SpatialVector(dAs.col(j) - dAp.col(j))) + dc.dot(dV) + c.dot(ddV);
       out.dacc_dqdot(row, j) = a.dot(SpatialVector(dAs_rate.col(j) - dAp_rate.col(j))) +
-                               da.dot(dV) + a_dot.dot(SpatialVector(Js.col(j) - Jp.col(j)));
+                               crossm(Jp_j, a).dot(dV) + c.dot(Js_j - Jp_j);
     }
   }
   MatrixNd dW_dq(6, n), dtau_dq;
   for (Eigen::Index j = 0; j < n; ++j)
-    dW_dq.col(j) = turned(Vector3d(Jp.col(j).head<3>()), wrench);
+    dW_dq.col(j) = rbdlAxisChange(cache.stA, axis_sum, wrench, Jp.col(j));
   CalcPointJacobian6DTransposeDerivative(model, data, Q, bodyIds[1], bodyFrames[1].r, wrench,
                                          &dW_dq, dtau_dq, false);
   out.dGTlambda_dq += dtau_dq;
@@ -260,7 +275,7 @@ void LoopConstraint::calcConstraintForcesData(
   // The wrench on S (base orientation); P receives its opposite.
   SpatialVector F = SpatialVector::Zero();
   for (unsigned int i = 0; i < sizeOfConstraint; ++i)
-    F += axisInBase(cache.stA, T[i]) * LagrangeMultipliersSys[rowInSystem + i];
+    F += rbdlAxis(cache.stA, T[i]) * LagrangeMultipliersSys[rowInSystem + i];
   constraintBodiesOutput.resize(2);
   constraintBodyFramesOutput.resize(2);
   constraintForcesOutput.resize(2);

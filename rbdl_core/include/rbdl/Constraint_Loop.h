@@ -13,10 +13,14 @@ namespace RigidBodyDynamics {
 /// along each constraint axis (given in P coordinates) is zero.
 ///
 /// Frames (RBDL's convention): X.r is the frame origin in body coordinates
-/// and X.E rotates frame coordinates into body coordinates. Multiplier
-/// lambda_i is the component along axis i of the spatial force that the
-/// constraint applies to the successor at the origin of S (the predecessor
-/// receives the opposite at the origin of P); see @ref conventions.
+/// and X.E rotates frame coordinates into body coordinates. Row i is
+/// a_i . (V_S - V_P) with V_P, V_S the 6D velocities of the frame origins in
+/// base coordinates and a_i = [E w_i; E (v_i - r x w_i)] the axis [w_i; v_i]
+/// carried into base coordinates as RBDL 3.3.1 carries it (E: P to base
+/// rotation, r: origin of P in base coordinates, m). The constraint applies
+/// the wrench sum_i lambda_i a_i (N m, N; base coordinates) to the successor at
+/// the origin of S and its opposite to the predecessor at the origin of P; see
+/// @ref cs_loop_axes and @ref conventions.
 class RBDL_DLLAPI LoopConstraint : public DataConstraint {
  public:
   /// A loop constraint without bodies or rows; use the other constructor.
