@@ -114,11 +114,20 @@ if(SINEW_BUILD_ADDON_URDFREADER)
   endforeach()
   set_tests_properties(urdf_inspect_json_single_link urdf_inspect_json_root_mass PROPERTIES
     PASS_REGULAR_EXPRESSION "strict json ok")
+  # An unmodified RBDL 3.3-style program using the URDF reader header.
+  add_executable(rbdl_compat_urdfreader urdfreader/rbdl_compat_urdfreader.cc)
+  target_link_libraries(rbdl_compat_urdfreader PRIVATE Sinew::urdfreader)
+  add_test(NAME rbdl_compat_urdfreader
+           COMMAND rbdl_compat_urdfreader ${PROJECT_SOURCE_DIR}/data/models/panda.urdf)
+  set_tests_properties(rbdl_compat_urdfreader PROPERTIES
+    PASS_REGULAR_EXPRESSION "rbdl-compat-urdfreader: ok")
 endif()
 
 if(SINEW_BUILD_ADDON_MUSCLE)
   sinew_add_test(test_muscle_curves muscle/test_curves.cc)
   target_link_libraries(test_muscle_curves PRIVATE Sinew::muscle)
+  sinew_add_test(test_geometry_functions geometry/test_geometry_functions.cc)
+  target_link_libraries(test_geometry_functions PRIVATE Sinew::geometry)
   sinew_add_test(test_muscle_line_curves muscle/test_line_muscle_curves.cc)
   target_link_libraries(test_muscle_line_curves PRIVATE Sinew::muscle)
 endif()
@@ -142,6 +151,12 @@ if(SINEW_BUILD_ADDON_MUSCLE)
   endif()
 endif()
 if(SINEW_BUILD_ADDON_MUSCLE)
+  # An unmodified RBDL 3.3-style program using the geometry add-on's headers.
+  add_executable(rbdl_compat_geometry geometry/rbdl_compat_geometry.cc)
+  target_link_libraries(rbdl_compat_geometry PRIVATE Sinew::geometry)
+  add_test(NAME rbdl_compat_geometry COMMAND rbdl_compat_geometry)
+  set_tests_properties(rbdl_compat_geometry PROPERTIES
+    PASS_REGULAR_EXPRESSION "rbdl-compat-geometry: ok")
   add_executable(rbdl_compat_muscle muscle/rbdl_compat_muscle.cc)
   target_link_libraries(rbdl_compat_muscle PRIVATE Sinew::muscle)
   add_test(NAME rbdl_compat_muscle COMMAND rbdl_compat_muscle)
