@@ -337,3 +337,91 @@ TEST(RbdlContactValues, BoxCalcForcesErrorsAndImpulses) {
   EXPECT_TRUE(Near(SpatialVector(0., 0., 0., 0., 0.5 * m1, 0.), impulses[0], kPrec));
   EXPECT_TRUE(Near(SpatialVector(0., 0., 0., 0., -0.5 * m1, 0.), impulses[1], kPrec));
 }
+
+namespace {
+
+/// RBDL's planar four-bar linkage: two chains of 2 m links (2 kg) from the base origin,
+/// the second ending in a massless body, closed by a loop constraint (x, y and the z
+/// rotation, Baumgarte on, user id 7) between the first chain's tip and that body.
+struct FourBarLinkage {
+  Model model;
+  ConstraintSet cs;
+  unsigned int idB1 = 0, idB2 = 0, idB3 = 0, idB4 = 0, idB5 = 0;
+  const double l1 = 2., l2 = 2., m1 = 2., m2 = 2.;
+  const SpatialTransform X_p = Xtrans(Vector3d(2., 0., 0.)), X_s = Xtrans(Vector3d::Zero());
+  FourBarLinkage() {
+    const Body link1(m1, Vector3d(0.5 * l1, 0., 0.), Vector3d(0., 0., m1 * l1 * l1 / 3.));
+    const Body link2(m2, Vector3d(0.5 * l2, 0., 0.), Vector3d(0., 0., m2 * l2 * l2 / 3.));
+    const Body virtual_body(0., Vector3d::Zero(), Vector3d::Zero());
+    const Joint rz(JointTypeRevoluteZ);
+    idB1 = model.AddBody(0, Xtrans(Vector3d::Zero()), rz, link1);
+    idB2 = model.AddBody(idB1, Xtrans(Vector3d(l1, 0., 0.)), rz, link2);
+    idB3 = model.AddBody(0, Xtrans(Vector3d::Zero()), rz, link1);
+    idB4 = model.AddBody(idB3, Xtrans(Vector3d(l1, 0., 0.)), rz, link2);
+    idB5 = model.AddBody(idB4, Xtrans(Vector3d(l2, 0., 0.)), rz, virtual_body);
+    cs.AddLoopConstraint(idB2, idB5, X_p, X_s, SpatialVector(0, 0, 0, 1, 0, 0), true, 0.1,
+                         "LoopXY_Rz", 7);
+    cs.AddLoopConstraint(idB2, idB5, X_p, X_s, SpatialVector(0, 0, 0, 0, 1, 0));
+    cs.AddLoopConstraint(idB2, idB5, X_p, X_s, SpatialVector(0, 0, 1, 0, 0, 0));
+    cs.Bind(model);
+  }
+  /// RBDL's expected error: the P-frame offset of S and sin of the angle mismatch.
+  Vector3d expectedError(const VectorNd& q) {
+    const Vector3d pos1 = CalcBodyToBaseCoordinates(model, q, idB2, X_p.r, true);
+    const Vector3d pos2 = CalcBodyToBaseCoordinates(model, q, idB5, X_s.r, true);
+    const Matrix3d rot_p = CalcBodyWorldOrientation(model, q, idB2, true).transpose() * X_p.E;
+    const Vector3d offset = rot_p.transpose() * (pos2 - pos1);
+    return Vector3d(offset[0], offset[1], std::sin(-q[0] - q[1] + q[2] + q[3] + q[4]));
+  }
+};
+
+}  // namespace
+
+// RBDL's TestFourBarLinkageConstraintErrors, ConstraintJacobian and VelocityErrors.
+TEST(RbdlLoopValues, FourBarErrorsJacobianAndVelocityErrors) {
+  FourBarLinkage f;
+  EXPECT_EQ(f.cs.getGroupIndexByName("LoopXY_Rz"), 0u);
+  EXPECT_EQ(f.cs.getGroupIndexById(7), 0u);
+  EXPECT_EQ(f.cs.getGroupIndexByAssignedId(0), 0u);
+  VectorNd err(3), q(5);
+  const double p = M_PI;
+  const double states[4][5] = {{0., 0., 0., 0., 0.},
+                               {p * 3 / 4, -p, p - p * 3 / 4, p, 0.},
+                               {0., 0., p + 0.1, 0., 0.},
+                               {0.8, -0.4, p - 0.8, 0.4, 0.}};
+  for (const auto& state : states) {
+    for (int i = 0; i < 5; ++i)
+      q[i] = state[i];
+    CalcConstraintsPositionError(f.model, q, f.cs, err, true);
+    EXPECT_TRUE(Near(f.expectedError(q), err, kPrec)) << q.transpose();
+  }
+  // The second state has the angle error sin(-pi/2) = -1 and no offset along y.
+  for (int i = 0; i < 5; ++i)
+    q[i] = states[1][i];
+  CalcConstraintsPositionError(f.model, q, f.cs, err, true);
+  EXPECT_NEAR(err[1], 0., kPrec);
+  EXPECT_NEAR(err[2], -1., kPrec);
+
+  // Consistent velocities at three closed configurations satisfy G qd = 0.
+  const double closed[3][5] = {{0., 0., 0., 0., 0.},
+                               {0.5 * p, 0., 0.5 * p, 0., 0.},
+                               {p * 3 / 4, -0.5 * p, p / 4, 0.5 * p, 0.}};
+  const double speeds[3][5] = {
+      {-1., -1., -1., -1., 0.}, {-1., -1., -1., -1., 0.}, {-1., -1., -2., 1., -1.}};
+  MatrixNd G(3, 5);
+  VectorNd qd(5), errd(3);
+  for (int k = 0; k < 3; ++k) {
+    for (int i = 0; i < 5; ++i)
+      q[i] = closed[k][i], qd[i] = speeds[k][i];
+    q[4] = q[0] + q[1] - q[2] - q[3];
+    G.setZero();
+    CalcConstraintsJacobian(f.model, q, f.cs, G, true);
+    EXPECT_LT((G * qd).norm(), kPrec) << k;
+  }
+  CalcConstraintsVelocityError(f.model, q, qd, f.cs, errd, true);
+  EXPECT_LT(errd.norm(), kPrec);
+  qd << -1., -1., 0., 0., 0.;  // not consistent: the error is G qd
+  CalcConstraintsVelocityError(f.model, q, qd, f.cs, errd, true);
+  EXPECT_TRUE(Near(VectorNd(G * qd), errd, kPrec));
+  EXPECT_GT(errd.norm(), 0.1);
+}
