@@ -29,5 +29,14 @@ target_link_libraries(sinew-consumer PRIVATE Sinew::core Sinew::urdfreader Sinew
 # Sinew's public headers must compile cleanly in user code with strict warnings.
 target_compile_options(sinew-consumer PRIVATE -Wall -Wextra -Wpedantic -Werror)
 set_target_properties(sinew-consumer PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+# The RBDL 3.3-style programs of Sinew's test suite, one per group of RBDL headers, built as a
+# user's RBDL program is: against the package's targets and headers only.
+foreach(program core/rbdl_compat_program urdfreader/rbdl_compat_urdfreader
+                geometry/rbdl_compat_geometry muscle/rbdl_compat_muscle)
+  get_filename_component(name ${program} NAME)
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/../${program}.cc)
+  target_link_libraries(${name} PRIVATE Sinew::core Sinew::urdfreader Sinew::muscle)
+  set_target_properties(${name} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+endforeach()
 # The consumer's own install rule: the add_subdirectory test checks it installs nothing of Sinew.
 install(TARGETS sinew-consumer RUNTIME DESTINATION bin)
