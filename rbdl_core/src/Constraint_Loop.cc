@@ -2,7 +2,7 @@
 // relative spatial velocity of frame S (successor) with respect to frame P
 // (predecessor) along one axis fixed in P; velocities are taken at the two
 // frame origins, in base orientation. The axes are carried into base
-// coordinates as RBDL 3.3.1 carries them (see rbdlAxis), so that G, gamma, the
+// coordinates as RBDL 3.3.1 carries them by default (see axisInBase), so that G, gamma, the
 // velocity errors and the multipliers are RBDL's.
 #include "rbdl/Constraint_Loop.h"
 
@@ -34,29 +34,38 @@ SpatialVector turned(const Vector3d& w, const SpatialVector& a) {
   return out;
 }
 
-/// A P-frame axis T = [w; v] in base coordinates as RBDL 3.3.1 has it (the Pluecker
-/// transform (E_P, r_P) applied to T): [E w; E (v - r x w)] with E rotating P coordinates
-/// into base coordinates and r the origin of P in base coordinates. The r x w term mixes
-/// the origin of P into the linear part of rotational axes; RBDL programs rely on the
-/// resulting rows and multipliers, so Sinew keeps them.
-SpatialVector rbdlAxis(const SpatialTransform& P, const SpatialVector& axis) {
+}  // namespace
+
+// RBDL 3.3.1 applies the Pluecker transform (E_P, r_P) to T = [w; v]: [E w; E (v - r x w)].
+// The r x w term mixes the origin of P into the linear part of rotational axes; RBDL
+// programs rely on the resulting rows and multipliers, so it is the default.
+SpatialVector LoopConstraint::axisInBase(const SpatialTransform& P,
+                                         const SpatialVector& axis) const {
   const Vector3d w = axis.head<3>();
   SpatialVector a;
   a.head<3>() = P.E * w;
-  a.tail<3>() = P.E * (Vector3d(axis.tail<3>()) - P.r.cross(w));
+  a.tail<3>() = P.E * Vector3d(axis.tail<3>());
+  if (axisConvention == LoopAxisConvention::RBDL) a.tail<3>() -= P.E * P.r.cross(w);
   return a;
 }
 
-/// d rbdlAxis / d q_j for the column [w_j; v_j] of P's 6D point Jacobian: E turns by
-/// [w_j]x and r moves by v_j, so the derivative is turned(w_j, a) - [0; E (v_j x w)].
-SpatialVector rbdlAxisChange(const SpatialTransform& P, const SpatialVector& axis,
-                             const SpatialVector& a, const SpatialVector& jacobianColumn) {
+// A change of q_j turns E by [w_j]x and moves r by v_j: turned(w_j, a), minus E (v_j x w)
+// for RBDL's r x w term.
+SpatialVector LoopConstraint::axisChange(const SpatialTransform& P, const SpatialVector& axis,
+                                         const SpatialVector& a,
+                                         const SpatialVector& jacobianColumn) const {
   SpatialVector da = turned(Vector3d(jacobianColumn.head<3>()), a);
-  da.tail<3>() -= P.E * Vector3d(jacobianColumn.tail<3>()).cross(Vector3d(axis.head<3>()));
+  if (axisConvention == LoopAxisConvention::RBDL)
+    da.tail<3>() -= P.E * Vector3d(jacobianColumn.tail<3>()).cross(Vector3d(axis.head<3>()));
   return da;
 }
 
-}  // namespace
+// RBDL's gamma uses the spatial cross product V_P x a (Featherstone eq. 8.30's form); the
+// axes fixed in P turn with P's angular velocity only.
+SpatialVector LoopConstraint::axisRate(const SpatialVector& V, const SpatialVector& a) const {
+  if (axisConvention == LoopAxisConvention::RBDL) return crossm(V, a);
+  return turned(Vector3d(V.head<3>()), a);
+}
 
 LoopConstraint::LoopConstraint()
     : DataConstraint("", ConstraintTypeLoop, 0, std::numeric_limits<unsigned int>::max()) {}
@@ -139,7 +148,7 @@ void LoopConstraint::calcConstraintJacobianData(const Model& model, Data& data, 
   cache.mat6NB -= cache.mat6NA;  // relative velocity S - P
   for (unsigned int i = 0; i < sizeOfConstraint; ++i)
     GSysOutput.row(rowInSystem + i).noalias() =
-        rbdlAxis(cache.stA, T[i]).transpose() * cache.mat6NB;
+        axisInBase(cache.stA, T[i]).transpose() * cache.mat6NB;
 }
 
 void LoopConstraint::calcGammaData(const Model& model, Data& data, const double, const VectorNd& Q,
@@ -159,17 +168,17 @@ void LoopConstraint::calcGammaData(const Model& model, Data& data, const double,
   for (unsigned int i = 0; i < sizeOfConstraint; ++i) {
     // RBDL 3.3.1's velocity-product term: the axis' rate is the spatial cross product
     // V_P x a of P's 6D point velocity with the axis (Featherstone eq. 8.30's form).
-    const SpatialVector axis = rbdlAxis(cache.stA, T[i]);
+    const SpatialVector axis = axisInBase(cache.stA, T[i]);
     gammaSysOutput[rowInSystem + i] =
-        -axis.dot(acc_s - acc_p) - crossm(vel_p, axis).dot(vel_s - vel_p);
+        -axis.dot(acc_s - acc_p) - axisRate(vel_p, axis).dot(vel_s - vel_p);
   }
 }
 
 // Row i reads G_i qdot = a_i . dV and G_i qdd - gamma_i = a_i . dA + c_i . dV with
 // dV = V_S - V_P, dA = A_S - A_P the 6D point velocities and accelerations at the frame
-// origins, a_i = rbdlAxis(P, T_i) and c_i = V_P x a_i (crossm). A change of q_j turns and
+// origins, a_i = axisInBase(P, T_i) and c_i = axisRate(V_P, a_i). A change of q_j turns and
 // moves P by column j of P's Jacobian J_P (zero off P's path), which changes a_i by
-// rbdlAxisChange; c_i changes with V_P and with a_i. G^T lambda = J_S^T W - J_P^T W with
+// axisChange; c_i changes with V_P and with a_i. G^T lambda = J_S^T W - J_P^T W with
 // the wrench W = sum_i lambda_i a_i, which changes likewise.
 void LoopConstraint::calcDerivativesData(const Model& model, Data& data, const double,
                                          const VectorNd& Q, const VectorNd& QDot,
@@ -211,25 +220,25 @@ void LoopConstraint::calcDerivativesData(const Model& model, Data& data, const d
   SpatialVector wrench = SpatialVector::Zero(), axis_sum = SpatialVector::Zero();
   for (unsigned int i = 0; i < sizeOfConstraint; ++i) {
     const unsigned int row = rowInSystem + i;
-    const SpatialVector a = rbdlAxis(cache.stA, T[i]), c = crossm(Vp, a);
+    const SpatialVector a = axisInBase(cache.stA, T[i]), c = axisRate(Vp, a);
     wrench += lambda[row] * a;
     axis_sum += lambda[row] * T[i];
     if (positionConstraint[i]) out.derr_dq.row(row).noalias() = T[i].transpose() * derr;
     for (Eigen::Index j = 0; j < n; ++j) {
       const SpatialVector Jp_j = Jp.col(j), Js_j = Js.col(j);
-      const SpatialVector da = rbdlAxisChange(cache.stA, T[i], a, Jp_j);
-      const SpatialVector dc = crossm(SpatialVector(dVp.col(j)), a) + crossm(Vp, da);
+      const SpatialVector da = axisChange(cache.stA, T[i], a, Jp_j);
+      const SpatialVector dc = axisRate(SpatialVector(dVp.col(j)), a) + axisRate(Vp, da);
       const SpatialVector ddV = dVs.col(j) - dVp.col(j);
       out.dvel_dq(row, j) = da.dot(dV) + a.dot(ddV);
       out.dacc_dq(row, j) =
           da.dot(dA) + a.dot(SpatialVector(dAs.col(j) - dAp.col(j))) + dc.dot(dV) + c.dot(ddV);
       out.dacc_dqdot(row, j) = a.dot(SpatialVector(dAs_rate.col(j) - dAp_rate.col(j))) +
-                               crossm(Jp_j, a).dot(dV) + c.dot(Js_j - Jp_j);
+                               axisRate(Jp_j, a).dot(dV) + c.dot(Js_j - Jp_j);
     }
   }
   MatrixNd dW_dq(6, n), dtau_dq;
   for (Eigen::Index j = 0; j < n; ++j)
-    dW_dq.col(j) = rbdlAxisChange(cache.stA, axis_sum, wrench, Jp.col(j));
+    dW_dq.col(j) = axisChange(cache.stA, axis_sum, wrench, Jp.col(j));
   CalcPointJacobian6DTransposeDerivative(model, data, Q, bodyIds[1], bodyFrames[1].r, wrench,
                                          &dW_dq, dtau_dq, false);
   out.dGTlambda_dq += dtau_dq;
@@ -275,7 +284,7 @@ void LoopConstraint::calcConstraintForcesData(
   // The wrench on S (base orientation); P receives its opposite.
   SpatialVector F = SpatialVector::Zero();
   for (unsigned int i = 0; i < sizeOfConstraint; ++i)
-    F += rbdlAxis(cache.stA, T[i]) * LagrangeMultipliersSys[rowInSystem + i];
+    F += axisInBase(cache.stA, T[i]) * LagrangeMultipliersSys[rowInSystem + i];
   constraintBodiesOutput.resize(2);
   constraintBodyFramesOutput.resize(2);
   constraintForcesOutput.resize(2);

@@ -277,58 +277,62 @@ VectorNd constraintTerms(const Model& model, ConstraintSet& cs, const VectorNd& 
 // CalcConstraintsDerivatives against central differences of G, gamma, G qd and the position errors
 // as the set computes them.
 TEST(Derivatives, ConstraintTermsMatchCentralDifferences) {
-  for (const auto& named : coordinateModels()) {
-    Model model = named.second;
-    const int n = static_cast<int>(model.qdot_size);
-    const unsigned int last = static_cast<unsigned int>(model.mBodies.size()) - 1;
-    std::mt19937 rng(19);
-    ConstraintSet cs;
-    const Vector3d point(randomVector(3, rng, 0.4));
-    cs.AddContactConstraint(last, point, Vector3d(1., 0., 0.), "contact x");
-    cs.AddContactConstraint(last, point, Vector3d(0., 0.6, 0.8), "contact yz");
-    const SpatialTransform Xp = randomTransform(rng), Xs = randomTransform(rng);
-    for (int axis = 0; axis < 6; ++axis)
-      cs.AddLoopConstraint(2, last, Xp, Xs, SpatialVector(SpatialVector::Unit(axis)), false, 0.1,
-                           "loop");
-    for (int axis : {1, 3})
-      cs.AddLoopConstraint(0, last - 1, randomTransform(rng), Xs,
-                           SpatialVector(SpatialVector::Unit(axis)), false, 0.1, "to base");
-    if (!model.mFixedBodies.empty()) {  // a fixed body as contact body and as predecessor
-      const unsigned int fixed = model.fixed_body_discriminator;
-      cs.AddContactConstraint(fixed, Vector3d(randomVector(3, rng, 0.4)), Vector3d(0., 1., 0.),
-                              "fixed contact");
-      for (int axis : {0, 5})
-        cs.AddLoopConstraint(fixed, 3, Xp, Xs, SpatialVector(SpatialVector::Unit(axis)), false, 0.1,
-                             "from fixed");
-    }
-    cs.Bind(model);
-    const int m = static_cast<int>(cs.size());
-    const VectorNd q = randomQ(model, rng), qd = randomVector(n, rng, 2.),
-                   qdd = randomVector(n, rng, 3.), lambda = randomVector(m, rng, 5.);
+  for (const auto& named : coordinateModels())
+    for (LoopAxisConvention convention :
+         {LoopAxisConvention::RBDL, LoopAxisConvention::FixedInPredecessor}) {
+      Model model = named.second;
+      const int n = static_cast<int>(model.qdot_size);
+      const unsigned int last = static_cast<unsigned int>(model.mBodies.size()) - 1;
+      std::mt19937 rng(19);
+      ConstraintSet cs;
+      const Vector3d point(randomVector(3, rng, 0.4));
+      cs.AddContactConstraint(last, point, Vector3d(1., 0., 0.), "contact x");
+      cs.AddContactConstraint(last, point, Vector3d(0., 0.6, 0.8), "contact yz");
+      const SpatialTransform Xp = randomTransform(rng), Xs = randomTransform(rng);
+      for (int axis = 0; axis < 6; ++axis)
+        cs.AddLoopConstraint(2, last, Xp, Xs, SpatialVector(SpatialVector::Unit(axis)), false, 0.1,
+                             "loop");
+      for (int axis : {1, 3})
+        cs.AddLoopConstraint(0, last - 1, randomTransform(rng), Xs,
+                             SpatialVector(SpatialVector::Unit(axis)), false, 0.1, "to base");
+      if (!model.mFixedBodies.empty()) {  // a fixed body as contact body and as predecessor
+        const unsigned int fixed = model.fixed_body_discriminator;
+        cs.AddContactConstraint(fixed, Vector3d(randomVector(3, rng, 0.4)), Vector3d(0., 1., 0.),
+                                "fixed contact");
+        for (int axis : {0, 5})
+          cs.AddLoopConstraint(fixed, 3, Xp, Xs, SpatialVector(SpatialVector::Unit(axis)), false,
+                               0.1, "from fixed");
+      }
+      for (const auto& loop : cs.loopConstraints)
+        loop->setAxisConvention(convention);
+      cs.Bind(model);
+      const int m = static_cast<int>(cs.size());
+      const VectorNd q = randomQ(model, rng), qd = randomVector(n, rng, 2.),
+                     qdd = randomVector(n, rng, 3.), lambda = randomVector(m, rng, 5.);
 
-    MatrixNd numeric_q(n + 3 * m, n), numeric_qd(n + 3 * m, n);
-    const double h = 1e-6;
-    for (int j = 0; j < n; ++j) {
-      VectorNd plus = q, minus = q;
-      plus[j] += h, minus[j] -= h;
-      numeric_q.col(j) = (constraintTerms(model, cs, plus, qd, qdd, lambda) -
-                          constraintTerms(model, cs, minus, qd, qdd, lambda)) /
-                         (2. * h);
-      plus = qd, minus = qd;
-      plus[j] += h, minus[j] -= h;
-      numeric_qd.col(j) = (constraintTerms(model, cs, q, plus, qdd, lambda) -
-                           constraintTerms(model, cs, q, minus, qdd, lambda)) /
-                          (2. * h);
+      MatrixNd numeric_q(n + 3 * m, n), numeric_qd(n + 3 * m, n);
+      const double h = 1e-6;
+      for (int j = 0; j < n; ++j) {
+        VectorNd plus = q, minus = q;
+        plus[j] += h, minus[j] -= h;
+        numeric_q.col(j) = (constraintTerms(model, cs, plus, qd, qdd, lambda) -
+                            constraintTerms(model, cs, minus, qd, qdd, lambda)) /
+                           (2. * h);
+        plus = qd, minus = qd;
+        plus[j] += h, minus[j] -= h;
+        numeric_qd.col(j) = (constraintTerms(model, cs, q, plus, qdd, lambda) -
+                             constraintTerms(model, cs, q, minus, qdd, lambda)) /
+                            (2. * h);
+      }
+      Data data(model);
+      ConstraintDerivatives d;
+      CalcConstraintsDerivatives(model, data, q, qd, qdd, lambda, cs, d);
+      EXPECT_LT(relativeError(d.dGTlambda_dq, numeric_q.topRows(n)), 1e-7) << named.first;
+      EXPECT_LT(relativeError(d.dacc_dq, numeric_q.middleRows(n, m)), 1e-7) << named.first;
+      EXPECT_LT(relativeError(d.dacc_dqdot, numeric_qd.middleRows(n, m)), 1e-7) << named.first;
+      EXPECT_LT(relativeError(d.dvel_dq, numeric_q.middleRows(n + m, m)), 1e-7) << named.first;
+      EXPECT_LT(relativeError(d.derr_dq, numeric_q.bottomRows(m)), 1e-7) << named.first;
     }
-    Data data(model);
-    ConstraintDerivatives d;
-    CalcConstraintsDerivatives(model, data, q, qd, qdd, lambda, cs, d);
-    EXPECT_LT(relativeError(d.dGTlambda_dq, numeric_q.topRows(n)), 1e-7) << named.first;
-    EXPECT_LT(relativeError(d.dacc_dq, numeric_q.middleRows(n, m)), 1e-7) << named.first;
-    EXPECT_LT(relativeError(d.dacc_dqdot, numeric_qd.middleRows(n, m)), 1e-7) << named.first;
-    EXPECT_LT(relativeError(d.dvel_dq, numeric_q.middleRows(n + m, m)), 1e-7) << named.first;
-    EXPECT_LT(relativeError(d.derr_dq, numeric_q.bottomRows(m)), 1e-7) << named.first;
-  }
 }
 
 TEST(Derivatives, ConstraintTermsBadInputNamesTheProblem) {

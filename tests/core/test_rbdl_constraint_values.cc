@@ -425,3 +425,38 @@ TEST(RbdlLoopValues, FourBarErrorsJacobianAndVelocityErrors) {
   EXPECT_TRUE(Near(VectorNd(G * qd), errd, kPrec));
   EXPECT_GT(errd.norm(), 0.1);
 }
+
+// The Sinew alternative, axes fixed in P: the rotational row of the pendulum is [z; 0]
+// (0 and -1 where RBDL has 1/2 and -3/2), its velocity error for the 2 m/s shift is 0, and
+// the statics wrench reported by calcForces is the same.
+TEST(RbdlLoopValues, AxesFixedInPredecessorAlternative) {
+  PendulumState s;
+  for (const auto& loop : s.dba.cs.loopConstraints)
+    loop->setAxisConvention(LoopAxisConvention::FixedInPredecessor);
+  EXPECT_EQ(s.dba.cs.loopConstraints[0]->getAxisConvention(),
+            LoopAxisConvention::FixedInPredecessor);
+  MatrixNd G = MatrixNd::Zero(s.dba.cs.size(), 12);
+  CalcConstraintsJacobian(s.dba.model, s.q, s.dba.cs, G, true);
+  VectorNd expected = VectorNd::Zero(12);
+  expected[3] = -1.;
+  expected[9] = 1.;
+  expected[11] = -0.5;
+  EXPECT_TRUE(Near(expected, VectorNd(G.row(9).transpose()), kPrec)) << G.row(9);
+  VectorNd qd_err = VectorNd::Zero(12), errd(s.dba.cs.size());
+  qd_err[0] = 2.;
+  CalcConstraintsVelocityError(s.dba.model, s.q, qd_err, s.dba.cs, errd, true);
+  EXPECT_NEAR(errd[9], 0., kPrec);
+
+  PendulumState rbdl;
+  VectorNd qdd(12);
+  const VectorNd zero = VectorNd::Zero(12);
+  std::vector<unsigned int> ids;
+  std::vector<SpatialTransform> frames;
+  std::vector<SpatialVector> fixed_forces, rbdl_forces;
+  ForwardDynamicsConstraintsDirect(s.dba.model, s.q, zero, s.tau, s.dba.cs, qdd);
+  s.dba.cs.calcForces(1, s.dba.model, s.q, zero, ids, frames, fixed_forces, true);
+  ForwardDynamicsConstraintsDirect(rbdl.dba.model, rbdl.q, zero, rbdl.tau, rbdl.dba.cs, qdd);
+  rbdl.dba.cs.calcForces(1, rbdl.dba.model, rbdl.q, zero, ids, frames, rbdl_forces, true);
+  EXPECT_TRUE(Near(rbdl_forces[1], fixed_forces[1], 1e-10));
+  EXPECT_GT((rbdl.dba.cs.force - s.dba.cs.force).norm(), 0.1);  // the multipliers differ
+}

@@ -258,6 +258,11 @@ PhaseConstraints LiftModel::constraints(Phase phase, bool exo_baumgarte,
     cs.AddCustomConstraint(std::make_shared<JointVelocityCoupling>(
         coordinates_.lumbar1, coordinates_.lumbar2, "lumbar_coupling"));
   }
+  // The weld multipliers are read as the force and moment components (fx, fz, my) of the
+  // wrench on the successor, which needs the axes fixed in the predecessor frame rather
+  // than RBDL's, whose pitch axis carries a force from the frame origin.
+  for (const auto& loop : cs.loopConstraints)
+    loop->setAxisConvention(LoopAxisConvention::FixedInPredecessor);
   cs.Bind(model_);
   return result;
 }
@@ -347,7 +352,9 @@ VectorNd LiftModel::assembleExo(const VectorNd& q) const {
   weld(pelvis, points::pelvis_strap, exo_pelvis_module, Vector3d::Zero());
   weld(thigh, points::thigh_strap, exo_thigh_module, Vector3d::Zero());
   weld(upper_trunk, points::trunk_strap, exo_torso_module, points::torso_module_strap);
-  Model scratch = model_;  // CalcAssemblyQ takes RBDL's mutable Model
+  Model scratch = model_;                         // CalcAssemblyQ takes RBDL's mutable Model
+  for (const auto& loop : welds.loopConstraints)  // the same rows as the phases' welds
+    loop->setAxisConvention(LoopAxisConvention::FixedInPredecessor);
   welds.Bind(scratch);
   VectorNd weights = VectorNd::Constant(model_.dof_count, 1e8);
   weights.head(9).setOnes();

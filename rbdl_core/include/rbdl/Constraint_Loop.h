@@ -8,6 +8,20 @@
 
 namespace RigidBodyDynamics {
 
+/// How a loop constraint carries its axes [w; v] (P coordinates) into base
+/// coordinates (a Sinew addition; see @ref cs_loop_axes).
+enum class LoopAxisConvention {
+  /// RBDL 3.3.1's, the default: a = [E w; E (v - r x w)] with E the rotation
+  /// from P to base coordinates and r the origin of P (base coordinates, m),
+  /// and RBDL's velocity-product term crossm(V_P, a) in gamma.
+  RBDL,
+  /// The axes fixed in P: a = [E w; E v], whose rate is [w_P x E w; w_P x E v].
+  /// Each multiplier is then the component along a P axis of the wrench on S
+  /// at its origin, and the velocity error of a row is the rate of its
+  /// position error at a closed configuration.
+  FixedInPredecessor
+};
+
 /// Loop constraint between a frame P on the predecessor body and a frame S on
 /// the successor body: the relative spatial velocity of S with respect to P
 /// along each constraint axis (given in P coordinates) is zero.
@@ -78,6 +92,12 @@ class RBDL_DLLAPI LoopConstraint : public DataConstraint {
                                 ConstraintCache& cache, bool resolveAllInRootFrame,
                                 bool updateKinematics) override;
 
+  /// Chooses how the axes enter base coordinates (default LoopAxisConvention::RBDL);
+  /// call it before ConstraintSet::Bind, for all rows of the group.
+  void setAxisConvention(LoopAxisConvention convention) { axisConvention = convention; }
+  /// The convention in use.
+  LoopAxisConvention getAxisConvention() const { return axisConvention; }
+
   /// The constraint axes (P coordinates), one per row.
   const std::vector<Math::SpatialVector>& getConstraintAxes() { return T; }
   /// Adds a row: a further unit axis, orthogonal to the others (at most 6).
@@ -90,7 +110,17 @@ class RBDL_DLLAPI LoopConstraint : public DataConstraint {
   /// coordinates, r is the frame origin in base coordinates.
   void framesInBase(const Model& model, Data& data, const Math::VectorNd& Q, bool updateKinematics,
                     Math::SpatialTransform& P, Math::SpatialTransform& S) const;
+  /// An axis in base coordinates (see LoopAxisConvention).
+  Math::SpatialVector axisInBase(const Math::SpatialTransform& P,
+                                 const Math::SpatialVector& axis) const;
+  /// d axisInBase / d q_j for column [w_j; v_j] of P's 6D point Jacobian.
+  Math::SpatialVector axisChange(const Math::SpatialTransform& P, const Math::SpatialVector& axis,
+                                 const Math::SpatialVector& a,
+                                 const Math::SpatialVector& jacobianColumn) const;
+  /// The rate of axis a for a 6D point velocity V of P (linear in V).
+  Math::SpatialVector axisRate(const Math::SpatialVector& V, const Math::SpatialVector& a) const;
   std::vector<Math::SpatialVector> T;
+  LoopAxisConvention axisConvention = LoopAxisConvention::RBDL;
 };
 
 }  // namespace RigidBodyDynamics
