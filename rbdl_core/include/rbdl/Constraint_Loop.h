@@ -31,7 +31,8 @@ enum class LoopAxisConvention {
 /// a_i . (V_S - V_P) with V_P, V_S the 6D velocities of the frame origins in
 /// base coordinates and a_i = [E w_i; E (v_i - r x w_i)] the axis [w_i; v_i]
 /// carried into base coordinates as RBDL 3.3.1 carries it (E: P to base
-/// rotation, r: origin of P in base coordinates, m). The constraint applies
+/// rotation, r: origin of P in base coordinates, m; setAxisConvention chooses
+/// the axes fixed in P instead). The constraint applies
 /// the wrench sum_i lambda_i a_i (N m, N; base coordinates) to the successor at
 /// the origin of S and its opposite to the predecessor at the origin of P; see
 /// @ref cs_loop_axes and @ref conventions.
