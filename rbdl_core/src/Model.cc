@@ -19,31 +19,30 @@ std::string describeBody(const std::string& name) {
 }
 
 void checkBody(const Body& body, const std::string& name) {
-  std::ostringstream msg;
-  msg << "AddBody: body " << describeBody(name) << ": ";
-  if (!std::isfinite(body.mMass) || body.mMass < 0.) {
-    msg << "mass must be finite and >= 0, got " << body.mMass;
+  // The stream is built only for an error: constructing one costs more than
+  // the checks themselves.
+  const auto fail = [&name](const auto& describe) {
+    std::ostringstream msg;
+    msg << "AddBody: body " << describeBody(name) << ": ";
+    describe(msg);
     throw Errors::RBDLInvalidParameterError(msg.str());
-  }
-  if (!body.mCenterOfMass.allFinite()) {
-    msg << "centre of mass (" << body.mCenterOfMass.transpose() << ") is not finite";
-    throw Errors::RBDLInvalidParameterError(msg.str());
-  }
-  if (!body.mInertia.allFinite()) {
-    msg << "inertia is not finite";
-    throw Errors::RBDLInvalidParameterError(msg.str());
-  }
+  };
+  if (!std::isfinite(body.mMass) || body.mMass < 0.)
+    fail([&](std::ostream& msg) { msg << "mass must be finite and >= 0, got " << body.mMass; });
+  if (!body.mCenterOfMass.allFinite())
+    fail([&](std::ostream& msg) {
+      msg << "centre of mass (" << body.mCenterOfMass.transpose() << ") is not finite";
+    });
+  if (!body.mInertia.allFinite()) fail([](std::ostream& msg) { msg << "inertia is not finite"; });
   const double scale = std::max(1.0, body.mInertia.cwiseAbs().maxCoeff());
-  if ((body.mInertia - body.mInertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) {
-    msg << "inertia is not symmetric:\n" << body.mInertia;
-    throw Errors::RBDLInvalidParameterError(msg.str());
-  }
+  if ((body.mInertia - body.mInertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale)
+    fail([&](std::ostream& msg) { msg << "inertia is not symmetric:\n" << body.mInertia; });
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(body.mInertia, Eigen::EigenvaluesOnly);
-  if (eig.eigenvalues().minCoeff() < -1e-12 * scale) {
-    msg << "inertia about the centre of mass has a negative principal moment ("
-        << eig.eigenvalues().transpose() << ")";
-    throw Errors::RBDLInvalidParameterError(msg.str());
-  }
+  if (eig.eigenvalues().minCoeff() < -1e-12 * scale)
+    fail([&](std::ostream& msg) {
+      msg << "inertia about the centre of mass has a negative principal moment ("
+          << eig.eigenvalues().transpose() << ")";
+    });
 }
 
 void checkTransform(const SpatialTransform& X, const std::string& name) {
@@ -95,9 +94,15 @@ unsigned int Model::AddBody(const unsigned int parent_id, const SpatialTransform
         << mFixedBodies.size() << " fixed bodies)";
     throw Errors::RBDLInvalidParameterError(msg.str());
   }
-  if (!body_name.empty() && mBodyNameMap.count(body_name))
-    throw Errors::RBDLInvalidParameterError("AddBody: a body named '" + body_name +
-                                            "' already exists");
+  // One search of the name map: its result is also the insertion hint below
+  // (the map is not changed in between), so a name costs one O(log n) walk.
+  auto name_slot = mBodyNameMap.end();
+  if (!body_name.empty()) {
+    name_slot = mBodyNameMap.lower_bound(body_name);
+    if (name_slot != mBodyNameMap.end() && name_slot->first == body_name)
+      throw Errors::RBDLInvalidParameterError("AddBody: a body named '" + body_name +
+                                              "' already exists");
+  }
   checkBody(body, body_name);
   checkTransform(joint_frame, body_name);
 
@@ -140,17 +145,18 @@ unsigned int Model::AddBody(const unsigned int parent_id, const SpatialTransform
   mu.push_back(std::vector<unsigned int>());
   mu[movable_parent_id].push_back(body_id);
   mBodies.push_back(body);
-  if (!body_name.empty()) mBodyNameMap[body_name] = body_id;
+  if (!body_name.empty()) mBodyNameMap.emplace_hint(name_slot, std::move(body_name), body_id);
 
-  Joint new_joint = joint;
-  new_joint.q_index = dof_count;
-  const unsigned int dofs = new_joint.mDoFCount;
   // Expanded parent array (1-based): the first DoF's parent is the last DoF of
   // the parent body's joint; within a joint each DoF follows the previous one.
   const unsigned int parent_last_dof =
       movable_parent_id == 0
           ? 0
           : mJoints[movable_parent_id].q_index + mJoints[movable_parent_id].mDoFCount;
+  mJoints.push_back(joint);  // a Joint is some 300 bytes: copied once, in place
+  Joint& new_joint = mJoints.back();
+  new_joint.q_index = dof_count;
+  const unsigned int dofs = new_joint.mDoFCount;
   for (unsigned int k = 0; k < dofs; ++k) {
     lambda_q.push_back(k == 0 ? parent_last_dof : new_joint.q_index + k);
     const int dof = static_cast<int>(new_joint.q_index + k);
@@ -158,7 +164,6 @@ unsigned int Model::AddBody(const unsigned int parent_id, const SpatialTransform
                                   ? dof_chain_start[static_cast<size_t>(dof) - 1]
                                   : dof);
   }
-  mJoints.push_back(new_joint);
   joint_rotation_axis.push_back(Internal::unitRotationAxis(new_joint));
   X_T.push_back(joint_frame * movable_parent_transform);
   I.push_back(SpatialRigidBodyInertia::createFromMassComInertiaC(body.mMass, body.mCenterOfMass,
@@ -194,7 +199,11 @@ unsigned int Model::AddBody(const unsigned int parent_id, const SpatialTransform
 
   previously_added_body_id = body_id;
   structure_revision = newStructureRevision();
-  internalData().appendBody(*this);
+  // The Model's own Data is sized once, on first use (Internal::checkData),
+  // not here: growing its per-body arrays on every body would touch several
+  // kilobytes of fresh memory per body.
+  model_revision = structure_revision;
+  members_sized = false;
   return body_id;
 }
 
@@ -226,9 +235,10 @@ unsigned int Model::AddBodyFixedJoint(const unsigned int parent_id,
   ++mFixedJointCount;
   previously_added_body_id = fbody_id;
   structure_revision = newStructureRevision();
-  // The Model's own Data keeps its layout (a fixed body adds no entries).
+  // The Model's own Data keeps its layout (a fixed body adds no entries); if
+  // it is sized, only the parent's composite inertia changes.
   model_revision = structure_revision;
-  Ic[fbody.mMovableParent] = I[fbody.mMovableParent];
+  if (members_sized) Ic[fbody.mMovableParent] = I[fbody.mMovableParent];
   return fbody_id;
 }
 
@@ -390,7 +400,8 @@ void Model::UpdateInertiaMatrixForBody(const unsigned int id) {
   checkBody(mBodies[id], GetBodyName(id));
   I[id] = SpatialRigidBodyInertia::createFromMassComInertiaC(
       mBodies[id].mMass, mBodies[id].mCenterOfMass, mBodies[id].mInertia);
-  Ic[id] = I[id];
+  // An unsized Data takes Ic from I when it is sized.
+  if (members_sized && id < Ic.size()) Ic[id] = I[id];
 }
 
 void Model::SetBodyMass(const unsigned int id, const double mass) {

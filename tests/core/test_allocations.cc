@@ -3,7 +3,10 @@
 // not built with the sanitizers, which replace malloc themselves).
 #include <atomic>
 #include <cstdlib>
+#include <memory>
 #include <new>
+#include <string>
+#include <vector>
 
 #include <rbdl/Derivatives.h>
 
@@ -16,6 +19,7 @@
 namespace {
 std::atomic<bool> counting{false};
 std::atomic<long> allocations{0};
+std::atomic<long long> allocated_bytes{0};  // requested, summed over the allocations
 
 }  // namespace
 
@@ -26,15 +30,15 @@ void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
 void* __libc_realloc(void* p, std::size_t size);
 void* malloc(std::size_t size) {
-  if (counting) ++allocations;
+  if (counting) ++allocations, allocated_bytes += static_cast<long long>(size);
   return __libc_malloc(size);
 }
 void* calloc(std::size_t count, std::size_t size) {
-  if (counting) ++allocations;
+  if (counting) ++allocations, allocated_bytes += static_cast<long long>(count * size);
   return __libc_calloc(count, size);
 }
 void* realloc(void* p, std::size_t size) {
-  if (counting) ++allocations;
+  if (counting) ++allocations, allocated_bytes += static_cast<long long>(size);
   return __libc_realloc(p, size);
 }
 }
@@ -47,10 +51,18 @@ namespace {
 template <typename F>
 long countAllocations(F&& f) {
   allocations = 0;
+  allocated_bytes = 0;
   counting = true;
   f();
   counting = false;
   return allocations;
+}
+
+/// Bytes requested from the heap by f (summed, freed memory included).
+template <typename F>
+long long countAllocatedBytes(F&& f) {
+  countAllocations(f);
+  return allocated_bytes;
 }
 
 TEST(Allocations, AnalyticDerivativesDoNotAllocate) {
@@ -73,6 +85,24 @@ TEST(Allocations, AnalyticDerivativesDoNotAllocate) {
   EXPECT_EQ(0, countAllocations([&] {
               ForwardDynamicsDerivatives(model, data, q, qd, tau, qdd, d_dq, d_dqd, d_dtau, &f_ext);
             }));
+}
+
+TEST(Allocations, BuildingAModelTakesLinearMemory) {
+  // Building a 10,000-body chain requests a bounded number of bytes per body
+  // from the heap, growth of the model's arrays included: AddBody leaves the
+  // Model's own state to its first use.
+  const unsigned int bodies = 10000;
+  const Body link(1., Vector3d(0., 0., 0.05), Vector3d(0.01, 0.01, 0.001));
+  std::vector<std::string> names;
+  for (unsigned int i = 1; i <= bodies; ++i)
+    names.push_back("link" + std::to_string(i));
+  Model model;
+  const long long building = countAllocatedBytes([&] {
+    for (unsigned int i = 0; i < bodies; ++i)
+      model.AppendBody(Xtrans(Vector3d(0., 0., 0.1)), Joint(JointTypeRevoluteY), link, names[i]);
+  });
+  EXPECT_EQ(model.dof_count, bodies);
+  EXPECT_LT(building / bodies, 4000) << building << " bytes";
 }
 
 TEST(Allocations, AlgorithmsDoNotAllocate) {

@@ -390,19 +390,22 @@ TEST(DataOfAnotherModel, DataServesACopyOfItsModel) {
 }
 
 TEST(DataOfAnotherModel, ModelsOwnStateFollowsAddBody) {
-  // RBDL-style calls on the Model keep working while the model grows, and its
-  // per-body members can be read right after AddBody, as in RBDL.
+  // RBDL-style calls on the Model keep working while the model grows. AddBody
+  // leaves the Model's own per-body state to the first call, which sizes it
+  // (S of the new joint included), so that building stays cheap.
   Model model;
   for (unsigned int n = 1; n <= 4; ++n) {
     const unsigned int id =
         model.AppendBody(Xtrans(Vector3d(0., n == 1 ? 0. : -1., 0.)), Joint(JointTypeRevoluteZ),
                          Body(1., Vector3d(0., -0.5, 0.), Vector3d(1, 1, 1)));
-    ASSERT_EQ(model.X_base.size(), model.mBodies.size());
-    EXPECT_EQ(model.S[id], SpatialVector(0., 0., 1., 0., 0., 0.));
+    EXPECT_FALSE(model.members_sized);
     const VectorNd q = VectorNd::Constant(n, 0.1);
     VectorNd qdd(n);
     ForwardDynamics(model, q, q, q, qdd);
     EXPECT_TRUE(qdd.allFinite());
+    EXPECT_TRUE(model.members_sized);
+    ASSERT_EQ(model.X_base.size(), model.mBodies.size());
+    EXPECT_EQ(model.S[id], SpatialVector(0., 0., 1., 0., 0., 0.));
     Data data(model);
     VectorNd qdd_data(n);
     ForwardDynamics(model, data, q, q, q, qdd_data);
@@ -419,6 +422,31 @@ TEST(DataOfAnotherModel, ModelsOwnStateFollowsAddBody) {
   ForwardDynamics(shared, copy, q, q, q, qdd_copy);
   ForwardDynamics(model, q, q, q, qdd);
   EXPECT_EQ(qdd, qdd_copy);
+}
+
+TEST(DataOfAnotherModel, InertiaChangesBeforeTheModelsStateIsSized) {
+  // Inertial parameters set, and fixed bodies added, while the Model's own
+  // state waits for its first use (and after it) reach the dynamics.
+  Model model = revoluteChain(3);
+  ASSERT_FALSE(model.members_sized);
+  model.SetBodyMass(3, 2.);
+  const VectorNd q = VectorNd::Constant(3, 0.2);
+  VectorNd qdd(3), qdd_reference(3);
+  ForwardDynamics(model, q, q, q, qdd);
+  Model reference = revoluteChain(2);
+  reference.AppendBody(Xtrans(Vector3d(0., -1., 0.)), Joint(JointTypeRevoluteZ),
+                       Body(2., Vector3d(0., -0.5, 0.), Vector3d(0.1, 0.01, 0.1)), "link3");
+  Data reference_data(reference);
+  ForwardDynamics(reference, reference_data, q, q, q, qdd_reference);
+  EXPECT_EQ(qdd, qdd_reference);
+  ASSERT_TRUE(model.members_sized);
+  const Body load(0.5, Vector3d(0., -0.2, 0.), Vector3d(0.01, 0.01, 0.01));
+  model.AddBody(3, Xtrans(Vector3d(0., -1., 0.)), Joint(JointTypeFixed), load, "load");
+  reference.AddBody(3, Xtrans(Vector3d(0., -1., 0.)), Joint(JointTypeFixed), load, "load");
+  ForwardDynamics(model, q, q, q, qdd);
+  Data fresh(reference);
+  ForwardDynamics(reference, fresh, q, q, q, qdd_reference);
+  EXPECT_EQ(qdd, qdd_reference);
 }
 
 // ---- Non-finite arguments and overflowing results (issue 28, item 7).

@@ -46,22 +46,16 @@ struct DataTpl {
   /// multdof3_S of the built-in joints and the composite inertias Ic to I.
   /// Call it again after the model gains bodies.
   void resize(const Model& model);
-  /// Appends the entries of the model's last movable body to the per-body
-  /// members (amortised O(1), so that building a model stays linear) and
-  /// marks the Data as the model's; the DoF-sized members (d, u, S_base,
-  /// derivative_work) wait for resize(), which the algorithms call on first
-  /// use (see dof_members_sized). Used by Model::AddBody on its own Data.
-  void appendBody(const Model& model);
-
   /// Sinew addition: Model::structure_revision of the model this Data was
   /// made for (0: never sized, e.g. default-constructed). Every Data-form
   /// function compares it with the model's in O(1) and refuses a Data of
   /// another model, or of the same model before it gained bodies.
   std::uint64_t model_revision = 0;
-  /// Sinew addition: false while the DoF-sized members wait for resize()
-  /// (the Model's own Data after AddBody, or a copy of it); the algorithms
-  /// then size them once, on first use.
-  bool dof_members_sized = false;
+  /// Sinew addition: false while the members wait for resize(): Model::AddBody
+  /// only marks the Model's own Data so (growing some thirty per-body arrays
+  /// on every body would make building a large model memory-bound), and the
+  /// algorithms size it, or a copy of it, once, on first use.
+  bool members_sized = false;
 
   /// Spatial velocity of each body (body coordinates).
   std::vector<SpatialVector> v, a;

@@ -65,15 +65,17 @@ inline bool isModelOwnData(const Model& model, const DataTpl<T>& data) {
 
 /// Checks in O(1) that `data` was made for `model` as it is now (see
 /// DataTpl::model_revision), raising RBDLDataMismatchError otherwise. A Data
-/// of the model whose DoF-sized members wait for resize() (the Model's own
-/// Data after AddBody, or a copy of it) is sized here, once.
+/// of the model whose members wait for resize() (the Model's own Data after
+/// AddBody, or a copy of it) is sized here, once.
 template <typename T>
 inline void checkData(const char* function, const Model& model, DataTpl<T>& data) {
-  const bool of_model =
-      data.model_revision == model.structure_revision && data.v.size() == model.mBodies.size();
-  if (of_model && data.dof_members_sized) return;
-  if (!of_model) throwDataMismatch(function, model, data.model_revision, data.v.size());
-  data.resize(model);
+  if (data.model_revision != model.structure_revision)
+    throwDataMismatch(function, model, data.model_revision, data.v.size());
+  if (!data.members_sized) {
+    data.resize(model);
+  } else if (data.v.size() != model.mBodies.size()) {
+    throwDataMismatch(function, model, data.model_revision, data.v.size());
+  }
 }
 
 /// Q "plus" a joint-velocity step delta (size qdot_size): coordinates add,

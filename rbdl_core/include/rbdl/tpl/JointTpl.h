@@ -79,32 +79,7 @@ void DataTpl<T>::resize(const Model& model) {
   for (size_t i = 1; i < n; ++i)
     Internal::initBodyEntries(model, *this, i);
   model_revision = model.structure_revision;
-  dof_members_sized = true;
-}
-
-template <typename T>
-void DataTpl<T>::appendBody(const Model& model) {
-  const size_t i = model.mBodies.size() - 1;
-  const SpatialVector zero = SpatialVector::Zero();
-  for (auto* per_body : {&v, &a, &v_J, &c_J, &S, &c, &pA, &U, &f, &hc, &hdotc, &derivative_work.v,
-                         &derivative_work.a, &derivative_work.F, &derivative_work.F_ext})
-    per_body->resize(i + 1, zero);
-  multdof3_S.resize(i + 1, Matrix63::Zero());
-  multdof3_U.resize(i + 1, Matrix63::Zero());
-  X_J.resize(i + 1, SpatialTransform());
-  X_lambda.resize(i + 1, SpatialTransform());
-  X_base.resize(i + 1, SpatialTransform());
-  IA.resize(i + 1, SpatialMatrix::Zero());
-  multdof3_Dinv.resize(i + 1, Matrix3::Zero());
-  multdof3_u.resize(i + 1, Vector3::Zero());
-  Ic.resize(i + 1, SpatialRigidBodyInertia());
-  Ic_base.resize(i + 1, SpatialRigidBodyInertia());
-  derivative_work.Ic.resize(i + 1, SpatialRigidBodyInertia());
-  derivative_work.Tc.resize(i + 1, Matrix3::Zero());
-  derivative_work.pc.resize(i + 1, Vector3::Zero());
-  Internal::initBodyEntries(model, *this, i);
-  model_revision = model.structure_revision;
-  dof_members_sized = false;
+  members_sized = true;
 }
 
 namespace Internal {
