@@ -81,6 +81,25 @@ void resizeIfNeeded(MatrixNd& m, Eigen::Index n) {
   if (m.rows() != n || m.cols() != n) m.resize(n, n);
 }
 
+/// Sizes the per-body and per-DoF work arrays (O(n) memory) on the first
+/// derivative call on `data`; Data::resize() empties them, so matching sizes
+/// mean they belong to `model`. H and dtau_dqdot (n x n) are left to
+/// ForwardDynamicsDerivatives, the only user.
+void sizeDerivativeWork(const Model& model, Data& data) {
+  Data::DerivativeWork& w = data.derivative_work;
+  const size_t bodies = model.mBodies.size();
+  const Eigen::Index n = model.qdot_size;
+  if (w.v.size() == bodies && w.S.cols() == n) return;
+  for (auto* per_body : {&w.v, &w.a, &w.F, &w.F_ext})
+    per_body->assign(bodies, SpatialVector::Zero());
+  w.Ic.assign(bodies, SpatialRigidBodyInertia());
+  w.Tc.assign(bodies, Matrix3d::Zero());
+  w.pc.assign(bodies, Vector3d::Zero());
+  for (auto* columns : {&w.S, &w.w, &w.c, &w.psi, &w.alpha, &w.beta, &w.zeta, &w.gamma, &w.epsilon})
+    columns->setZero(6, n);
+  w.rhs.setZero(n);
+}
+
 /// World-form quantities of one body after the RNEA forward pass: v, a, the
 /// inertial force f (without f_ext), the world inertia I = [A hx; -hx m1] and M.
 /// With I v = [n; p], M = crf(v) I - I crm(v) + [-nx -px; -px 0] reduces to
@@ -273,6 +292,7 @@ void checkInputs(const char* fn, const Model& model, Data& data, const VectorNd&
   Internal::checkQDot(fn, model, third, third_name);
   Internal::checkExternalForces(fn, model, f_ext);
   checkSupportedJoints(fn, model);
+  sizeDerivativeWork(model, data);
 }
 
 /// kinematics_current: data holds the transforms, velocities and c of a
@@ -320,6 +340,7 @@ void checkedForwardDynamicsDerivatives(const Model& model, Data& data, const Vec
   // derivatives need anyway: CRBA and C cost less than a separate ABA.
   Data::DerivativeWork& w = data.derivative_work;
   MatrixNd& H = w.H;
+  resizeIfNeeded(H, n);
   Internal::nonlinearEffects<double>(model, data, Q, QDot, w.rhs, f_ext);
   w.rhs = Tau - w.rhs;
   H.setZero();
@@ -467,6 +488,7 @@ void CalcPointJacobian6DTransposeDerivative(const Model& model, Data& data, cons
   Internal::checkBodyId(fn, model, body_id);
   Internal::checkFinite(fn, "point_position", point_position);
   checkSupportedJoints(fn, model);
+  sizeDerivativeWork(model, data);
   const Eigen::Index n = model.qdot_size;
   for (int r = 0; r < 6; ++r)
     if (!std::isfinite(W[r])) Internal::throwNonFinite(fn, "W", r, W[r]);

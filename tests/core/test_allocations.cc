@@ -79,18 +79,31 @@ TEST(Allocations, AnalyticDerivativesDoNotAllocate) {
   VectorNd qdd(n);
   MatrixNd d_dq = MatrixNd::Zero(n, n), d_dqd = d_dq, d_dtau = d_dq;
   Data data(model);
+  // The first call of each sizes the work arrays it uses (Data leaves them
+  // empty); later calls allocate nothing.
+  EXPECT_GT(countAllocations(
+                [&] { InverseDynamicsDerivatives(model, data, q, qd, tau, d_dq, d_dqd, &f_ext); }),
+            0);
   EXPECT_EQ(0, countAllocations([&] {
               InverseDynamicsDerivatives(model, data, q, qd, tau, d_dq, d_dqd, &f_ext);
+            }));
+  EXPECT_EQ(2, countAllocations([&] {  // H and dtau_dqdot
+              ForwardDynamicsDerivatives(model, data, q, qd, tau, qdd, d_dq, d_dqd, d_dtau, &f_ext);
             }));
   EXPECT_EQ(0, countAllocations([&] {
               ForwardDynamicsDerivatives(model, data, q, qd, tau, qdd, d_dq, d_dqd, d_dtau, &f_ext);
             }));
+  EXPECT_EQ(0, countAllocations([&] {
+              InverseDynamicsDerivatives(model, data, q, qd, tau, d_dq, d_dqd, &f_ext);
+            }));
 }
 
-TEST(Allocations, BuildingAModelTakesLinearMemory) {
-  // Building a 10,000-body chain requests a bounded number of bytes per body
-  // from the heap, growth of the model's arrays included: AddBody leaves the
-  // Model's own state to its first use.
+TEST(Allocations, BuildingAModelAndItsDataTakesLinearMemory) {
+  // Building a 10,000-body chain and a Data for it requests a bounded number
+  // of bytes per body from the heap, growth of the model's arrays included.
+  // AddBody leaves the Model's own state to its first use, and a Data leaves
+  // the derivative work arrays (two of them n x n, 800 MB each here) to the
+  // first derivative call.
   const unsigned int bodies = 10000;
   const Body link(1., Vector3d(0., 0., 0.05), Vector3d(0.01, 0.01, 0.001));
   std::vector<std::string> names;
@@ -103,6 +116,12 @@ TEST(Allocations, BuildingAModelTakesLinearMemory) {
   });
   EXPECT_EQ(model.dof_count, bodies);
   EXPECT_LT(building / bodies, 4000) << building << " bytes";
+  std::unique_ptr<Data> data;
+  const long long sizing = countAllocatedBytes([&] { data.reset(new Data(model)); });
+  EXPECT_LT(sizing / bodies, 3000) << sizing << " bytes";
+  EXPECT_EQ(data->derivative_work.H.size(), 0);
+  EXPECT_EQ(data->derivative_work.dtau_dqdot.size(), 0);
+  EXPECT_TRUE(data->derivative_work.v.empty());
 }
 
 TEST(Allocations, AlgorithmsDoNotAllocate) {

@@ -418,6 +418,73 @@ TEST(Derivatives, RbdlFormEqualsDataForm) {
   EXPECT_LT(relativeError(b_qd, a_qd), 1e-15);
 }
 
+TEST(Derivatives, WorkArraysAreSizedOnTheFirstDerivativeCall) {
+  // A Data of a 10,000-body chain holds none of the derivative work arrays
+  // (two of them n x n, 800 MB each here) until a derivative call, and each
+  // call sizes only those it uses.
+  const unsigned int bodies = 10000;
+  Model chain;
+  const Body link(1., Vector3d(0., 0., 0.05), Vector3d(0.01, 0.01, 0.001));
+  for (unsigned int i = 0; i < bodies; ++i)
+    chain.AppendBody(Xtrans(Vector3d(0., 0., 0.1)), Joint(JointTypeRevoluteY), link);
+  Data data(chain);
+  const Data::DerivativeWork& w = data.derivative_work;
+  const auto expect_empty = [&w](const char* when) {
+    EXPECT_TRUE(w.v.empty()) << when;
+    EXPECT_TRUE(w.Tc.empty()) << when;
+    EXPECT_EQ(w.S.size(), 0) << when;
+    EXPECT_EQ(w.rhs.size(), 0) << when;
+    EXPECT_EQ(w.H.size(), 0) << when;
+    EXPECT_EQ(w.dtau_dqdot.size(), 0) << when;
+  };
+  expect_empty("after Data(model)");
+  // A Data of another model is refused before anything is sized.
+  const Model other = coordinateModels().front().second;
+  const VectorNd other_zero = VectorNd::Zero(other.qdot_size);
+  MatrixNd dv, da, da_rate;
+  EXPECT_ERROR(CalcPointAccelerationDerivatives(other, data, other_zero, other_zero, other_zero, 1,
+                                                Vector3d::Zero(), dv, da, da_rate),
+               Errors::RBDLDataMismatchError, "CalcPointAccelerationDerivatives");
+  expect_empty("after a refused call");
+  // The tip's point derivatives need the per-body and per-DoF arrays only.
+  const VectorNd zero = VectorNd::Zero(bodies), ones = VectorNd::Ones(bodies);
+  CalcPointAccelerationDerivatives(chain, data, zero, ones, zero, bodies, Vector3d(0., 0., 0.1), dv,
+                                   da, da_rate);
+  EXPECT_EQ(w.v.size(), chain.mBodies.size());
+  EXPECT_EQ(w.S.cols(), static_cast<Eigen::Index>(bodies));
+  EXPECT_EQ(w.H.size(), 0);
+  EXPECT_EQ(w.dtau_dqdot.size(), 0);
+  ASSERT_EQ(dv.cols(), static_cast<Eigen::Index>(bodies));
+  EXPECT_TRUE(dv.allFinite() && da.allFinite() && da_rate.allFinite());
+  data.resize(chain);
+  expect_empty("after resize()");
+
+  // Forward-dynamics derivatives size H and dtau_dqdot on their first call,
+  // on a Data and on the Model's own state alike, with the same results.
+  Model model = coordinateModels().front().second;
+  const int n = static_cast<int>(model.qdot_size);
+  std::mt19937 rng(5);
+  const VectorNd q = randomQ(model, rng), qd = randomVector(n, rng), tau = randomVector(n, rng);
+  Data small(model);
+  EXPECT_EQ(small.derivative_work.H.size(), 0);
+  VectorNd qdd_data, qdd_model;
+  MatrixNd a_q, a_qd, a_tau, b_q, b_qd, b_tau;
+  ForwardDynamicsDerivatives(model, small, q, qd, tau, qdd_data, a_q, a_qd, a_tau);
+  EXPECT_EQ(small.derivative_work.H.rows(), n);
+  EXPECT_EQ(small.derivative_work.dtau_dqdot.cols(), n);
+  ForwardDynamicsDerivatives(model, q, qd, tau, qdd_model, b_q, b_qd, b_tau);
+  EXPECT_EQ(model.derivative_work.H.rows(), n);
+  EXPECT_EQ(qdd_data, qdd_model);
+  EXPECT_EQ(a_q, b_q);
+  EXPECT_EQ(a_qd, b_qd);
+  EXPECT_EQ(a_tau, b_tau);
+  // Sized once: a second call gives the same results in the same arrays.
+  const double* const h_storage = small.derivative_work.H.data();
+  ForwardDynamicsDerivatives(model, small, q, qd, tau, qdd_data, a_q, a_qd, a_tau);
+  EXPECT_EQ(small.derivative_work.H.data(), h_storage);
+  EXPECT_EQ(a_q, b_q);
+}
+
 TEST(Derivatives, BadInputNamesTheProblem) {
   Model model = coordinateModels().front().second;
   const int n = static_cast<int>(model.qdot_size);

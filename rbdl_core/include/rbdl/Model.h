@@ -40,7 +40,8 @@ struct DataTpl {
 
   /// An empty Data; call resize(model) before use.
   DataTpl() = default;
-  /// Sizes every member for `model` (allocates; the algorithms then do not).
+  /// Sizes every member for `model` (allocates; the algorithms then do not,
+  /// but for the first derivative call, which sizes derivative_work).
   explicit DataTpl(const Model& model) { resize(model); }
   /// Sizes every member for `model` and sets the motion subspaces S and
   /// multdof3_S of the built-in joints and the composite inertias Ic to I.
@@ -117,7 +118,10 @@ struct DataTpl {
   /// Rates of the composite momenta (RBDL's member; sized, not used by the algorithms).
 
   /// Work arrays of InverseDynamicsDerivatives and ForwardDynamicsDerivatives
-  /// (rbdl/Derivatives.h), all in base coordinates; sized by resize(). The
+  /// (rbdl/Derivatives.h), all in base coordinates. resize() leaves them
+  /// empty; the first derivative call on this Data sizes the ones it uses (an
+  /// O(1) check on later calls), so that a Data costs O(n) memory until then
+  /// (H and dtau_dqdot, n x n, only ForwardDynamicsDerivatives sizes). The
   /// formulas are at the top of src/Derivatives.cc.
   struct DerivativeWork {
     std::vector<SpatialVector> v;             ///< per body: spatial velocity

@@ -62,20 +62,9 @@ void DataTpl<T>::resize(const Model& model) {
   S_base.setZero(6, model.qdot_size);
   hc.assign(n, zero);
   hdotc.assign(n, zero);
-  derivative_work.v.assign(n, zero);
-  derivative_work.a.assign(n, zero);
-  derivative_work.F.assign(n, zero);
-  derivative_work.F_ext.assign(n, zero);
-  derivative_work.Ic.assign(n, SpatialRigidBodyInertia());
-  derivative_work.Tc.assign(n, Matrix3::Zero());
-  derivative_work.pc.assign(n, Vector3::Zero());
-  for (auto* columns : {&derivative_work.S, &derivative_work.w, &derivative_work.c,
-                        &derivative_work.psi, &derivative_work.alpha, &derivative_work.beta,
-                        &derivative_work.zeta, &derivative_work.gamma, &derivative_work.epsilon})
-    columns->setZero(6, model.qdot_size);
-  derivative_work.H.setZero(model.qdot_size, model.qdot_size);
-  derivative_work.dtau_dqdot.setZero(model.qdot_size, model.qdot_size);
-  derivative_work.rhs.setZero(model.qdot_size);
+  // Emptied (releasing the memory of a previous model): the derivative
+  // algorithms size the parts they use on their first call on this Data.
+  derivative_work = DerivativeWork();
   for (size_t i = 1; i < n; ++i)
     Internal::initBodyEntries(model, *this, i);
   model_revision = model.structure_revision;
