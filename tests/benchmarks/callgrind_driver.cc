@@ -9,11 +9,15 @@
 // without its argument checks, for their cost). --lock-prismatic turns every
 // prismatic joint into a fixed one (the panda's fingers, as for the reference
 // figures of docs/performance.md).
+//   sinew-callgrind-driver --build-chain <bodies> [--with-data]
+// counts building the chain of tests/benchmarks/chains.h (and a Data for it)
+// instead, for the instructions per body of docs/performance.md's model building.
 #include <rbdl/addons/urdfreader/urdfreader.h>
 #include <rbdl/rbdl.h>
 #include <rbdl/tpl/DynamicsTpl.h>
 #include <valgrind/callgrind.h>
 
+#include "chains.h"
 #include "random_states.h"
 
 #include <cmath>
@@ -35,8 +39,35 @@ int usage(const char* message) {
       << "usage: sinew-callgrind-driver <model.urdf> <algorithm> <calls> [--floating-base] "
          "[--lock-prismatic]\n"
          "  algorithm: ABA, RNEA, CRBA, RNEADerivatives, ABADerivatives, ABA-rbdl, RNEA-rbdl, "
-         "CRBA-rbdl or ABA-unchecked\n";
+         "CRBA-rbdl or ABA-unchecked\n"
+         "       sinew-callgrind-driver --build-chain <bodies> [--with-data]\n";
   return 2;
+}
+
+/// --build-chain: the instructions of building a chain of `bodies` bodies and,
+/// with --with-data, of a Data for it (the destructors stay outside the count).
+int countBuildingAChain(int argc, char** argv) {
+  if (argc < 3 || argc > 4) return usage("--build-chain expects <bodies> [--with-data]");
+  char* end = nullptr;
+  const long bodies = std::strtol(argv[2], &end, 10);
+  if (end == argv[2] || *end != '\0' || bodies < 1 || bodies > 1000000)
+    return usage(("bodies must be an integer from 1 to 1000000, got '" + std::string(argv[2]) + "'")
+                     .c_str());
+  const bool with_data = argc == 4;
+  if (with_data && std::string(argv[3]) != "--with-data")
+    return usage(("unknown option '" + std::string(argv[3]) + "'").c_str());
+  {  // warm-up: lazy symbol binding stays outside the count
+    const Data warm_up(sinew_bench::buildChain(1));
+  }
+  Model model;
+  Data data;
+  CALLGRIND_START_INSTRUMENTATION;
+  model = sinew_bench::buildChain(static_cast<unsigned int>(bodies));
+  if (with_data) data.resize(model);
+  CALLGRIND_STOP_INSTRUMENTATION;
+  std::cout << "sinew-callgrind-driver: built a chain of " << model.dof_count << " bodies"
+            << (with_data ? " and its Data" : "") << "\n";
+  return 0;
 }
 
 enum class Algorithm { kABA, kABAUnchecked, kRNEA, kCRBA, kRNEADerivatives, kABADerivatives };
@@ -44,6 +75,7 @@ enum class Algorithm { kABA, kABAUnchecked, kRNEA, kCRBA, kRNEADerivatives, kABA
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "--build-chain") return countBuildingAChain(argc, argv);
   if (argc < 4) return usage("expected three arguments");
   const std::string path = argv[1];
   std::string algorithm_name = argv[2];
