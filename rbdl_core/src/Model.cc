@@ -82,7 +82,10 @@ Model::Model() {
   mBodies.push_back(Body());
   mBodyNameMap["ROOT"] = 0;
   structure_revision = newStructureRevision();
-  internalData().resize(*this);
+  // Like AddBody, the constructor leaves the Model's own state to its first
+  // use, so that building a small model is not dominated by sizing it twice.
+  model_revision = structure_revision;
+  members_sized = false;
 }
 
 unsigned int Model::AddBody(const unsigned int parent_id, const SpatialTransform& joint_frame,

@@ -2,11 +2,22 @@
 // same with a Data for them, and URDF chains read from text with their Data.
 // Each reports the time per body, which stays flat when building is linear
 // in the model's size.
+//
+// By default freed memory stays in the process (glibc's mallopt), so that
+// every size runs on memory it touched before, as the small sizes do anyway.
+// With --return-memory glibc returns the arrays of the large sizes to the
+// system after each iteration, and those sizes also pay the kernel's
+// first-touch page faults on every build: a cost proportional to the bytes
+// per body, set by the machine.
 #include <benchmark/benchmark.h>
 #include <rbdl/addons/urdfreader/urdfreader.h>
 #include <rbdl/rbdl.h>
 
 #include <string>
+
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "chains.h"
 
@@ -67,4 +78,28 @@ BENCHMARK(BM_UrdfChainAndData)
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  bool return_memory = false;
+  int kept = 1;
+  for (int k = 1; k < argc; ++k) {
+    if (std::string(argv[k]) == "--return-memory")
+      return_memory = true;
+    else
+      argv[kept++] = argv[k];
+  }
+  argc = kept;
+#ifdef __GLIBC__
+  if (!return_memory) {
+    // Heap, not mmap, for blocks up to glibc's 32 MiB limit, and no trimming.
+    mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  }
+#else
+  (void)return_memory;
+#endif
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
