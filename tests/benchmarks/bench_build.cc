@@ -34,47 +34,46 @@ void reportPerBody(benchmark::State& state, unsigned int bodies) {
       bodies, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-void BM_AddBodyChain(benchmark::State& state) {
+/// Times build(n), which returns the model, and a Data for it when with_data.
+template <typename Build>
+void timeBuilding(benchmark::State& state, bool with_data, const Build& build) {
   const unsigned int n = static_cast<unsigned int>(state.range(0));
   for (auto _ : state) {
-    Model model = buildChain(n);
+    Model model = build(n);
     benchmark::DoNotOptimize(model.dof_count);
+    if (!with_data) continue;
+    Data data(model);
+    benchmark::DoNotOptimize(data.v.data());
   }
   reportPerBody(state, n);
 }
-BENCHMARK(BM_AddBodyChain)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMicrosecond);
+
+/// Chains of 10, 100, 1,000 and 10,000 bodies.
+void chainSizes(benchmark::internal::Benchmark* b) {
+  b->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMicrosecond);
+}
+
+void BM_AddBodyChain(benchmark::State& state) {
+  timeBuilding(state, false, buildChain);
+}
+BENCHMARK(BM_AddBodyChain)->Apply(chainSizes);
 
 /// The model and a Data for it, as a program that uses the model makes them.
 void BM_ModelAndDataChain(benchmark::State& state) {
-  const unsigned int n = static_cast<unsigned int>(state.range(0));
-  for (auto _ : state) {
-    Model model = buildChain(n);
-    Data data(model);
-    benchmark::DoNotOptimize(data.v.data());
-  }
-  reportPerBody(state, n);
+  timeBuilding(state, true, buildChain);
 }
-BENCHMARK(BM_ModelAndDataChain)
-    ->RangeMultiplier(10)
-    ->Range(10, 10000)
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ModelAndDataChain)->Apply(chainSizes);
 
 /// Reading a URDF chain (parsing included) and making a Data for the model.
 void BM_UrdfChainAndData(benchmark::State& state) {
-  const unsigned int n = static_cast<unsigned int>(state.range(0));
-  const std::string xml = chainUrdf(n);
-  for (auto _ : state) {
+  const std::string xml = chainUrdf(static_cast<unsigned int>(state.range(0)));
+  timeBuilding(state, true, [&xml](unsigned int) {
     Model model;
     Addons::URDFReadFromString(xml.c_str(), &model, false);
-    Data data(model);
-    benchmark::DoNotOptimize(data.v.data());
-  }
-  reportPerBody(state, n);
+    return model;
+  });
 }
-BENCHMARK(BM_UrdfChainAndData)
-    ->RangeMultiplier(10)
-    ->Range(10, 10000)
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_UrdfChainAndData)->Apply(chainSizes);
 
 }  // namespace
 
