@@ -4,10 +4,10 @@
 /// Model/Data split: DataTpl<T> holds everything an algorithm writes (joint
 /// transforms, velocities, accelerations, articulated inertias, ...), for a
 /// scalar T. Model holds the topology and the inertial parameters and, for
-/// RBDL compatibility, inherits one DataTpl<double>: RBDL code reads
-/// model.v, model.X_base, ... exactly as before, and the RBDL signatures
-/// f(Model&, ...) call f(model, model_as_data, ...). Threads that share one
-/// Model each own a Data: f(const Model&, Data&, ...) writes only into Data.
+/// RBDL compatibility, inherits one DataTpl<double>: RBDL code reads model.v,
+/// model.X_base, ... as before once a call sized them (AddBody leaves that to
+/// the first call), and the RBDL signatures f(Model&, ...) call f(model, model_as_data, ...).
+/// Threads that share one Model each own a Data: f(const Model&, Data&, ...) writes only into it.
 #ifndef RBDL_MODEL_H
 #define RBDL_MODEL_H
 
