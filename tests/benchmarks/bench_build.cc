@@ -1,42 +1,32 @@
-// Building models: Model::AddBody chains of 10 to 10,000 bodies and URDF
-// chains of 1,000 and 5,000 links. Each reports the time per body, which
-// stays flat when building is linear in the model's size.
+// Building models of 10 to 10,000 bodies: Model::AddBody chains alone, the
+// same with a Data for them, and URDF chains read from text with their Data.
+// Each reports the time per body, which stays flat when building is linear
+// in the model's size.
+//
+// By default freed memory stays in the process (glibc's mallopt), so that
+// every size runs on memory it touched before, as the small sizes do anyway.
+// With --return-memory glibc returns the arrays of the large sizes to the
+// system after each iteration, and those sizes also pay the kernel's
+// first-touch page faults on every build: a cost proportional to the bytes
+// per body, set by the machine.
 #include <benchmark/benchmark.h>
 #include <rbdl/addons/urdfreader/urdfreader.h>
 #include <rbdl/rbdl.h>
 
 #include <string>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
+#include "chains.h"
+
 using namespace RigidBodyDynamics;
 using namespace RigidBodyDynamics::Math;
+using sinew_bench::buildChain;
+using sinew_bench::chainUrdf;
 
 namespace {
-
-/// A chain of n revolute bodies, each 0.1 m from its parent.
-Model buildChain(unsigned int n) {
-  Model model;
-  const Body body(1., Vector3d(0., 0., 0.05), Vector3d(0.01, 0.01, 0.001));
-  for (unsigned int i = 0; i < n; ++i)
-    model.AppendBody(Xtrans(Vector3d(0., 0., i == 0 ? 0. : 0.1)), Joint(JointTypeRevoluteY), body,
-                     "link" + std::to_string(i + 1));
-  return model;
-}
-
-/// The same chain as URDF text.
-std::string chainUrdf(unsigned int n) {
-  std::string xml = "<robot name=\"chain\"><link name=\"l0\"/>";
-  for (unsigned int i = 1; i <= n; ++i) {
-    const std::string link = "l" + std::to_string(i), parent = "l" + std::to_string(i - 1);
-    xml += "<link name=\"" + link +
-           "\"><inertial><origin xyz=\"0 0 0.05\"/><mass value=\"1\"/><inertia ixx=\"0.01\" "
-           "ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.001\"/></inertial></link><joint "
-           "name=\"j" +
-           std::to_string(i) + "\" type=\"continuous\"><parent link=\"" + parent +
-           "\"/><child link=\"" + link +
-           "\"/><origin xyz=\"0 0 0.1\"/><axis xyz=\"0 1 0\"/></joint>";
-  }
-  return xml + "</robot>";
-}
 
 /// Reports the mean time per body (s) of each iteration.
 void reportPerBody(benchmark::State& state, unsigned int bodies) {
@@ -44,28 +34,71 @@ void reportPerBody(benchmark::State& state, unsigned int bodies) {
       bodies, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-void BM_AddBodyChain(benchmark::State& state) {
+/// Times build(n), which returns the model, and a Data for it when with_data.
+template <typename Build>
+void timeBuilding(benchmark::State& state, bool with_data, const Build& build) {
   const unsigned int n = static_cast<unsigned int>(state.range(0));
   for (auto _ : state) {
-    Model model = buildChain(n);
+    Model model = build(n);
     benchmark::DoNotOptimize(model.dof_count);
+    if (!with_data) continue;
+    Data data(model);
+    benchmark::DoNotOptimize(data.v.data());
   }
   reportPerBody(state, n);
 }
-BENCHMARK(BM_AddBodyChain)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
-void BM_UrdfChain(benchmark::State& state) {
-  const unsigned int n = static_cast<unsigned int>(state.range(0));
-  const std::string xml = chainUrdf(n);
-  for (auto _ : state) {
+/// Chains of 10, 100, 1,000 and 10,000 bodies.
+void chainSizes(benchmark::internal::Benchmark* b) {
+  b->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMicrosecond);
+}
+
+void BM_AddBodyChain(benchmark::State& state) {
+  timeBuilding(state, false, buildChain);
+}
+BENCHMARK(BM_AddBodyChain)->Apply(chainSizes);
+
+/// The model and a Data for it, as a program that uses the model makes them.
+void BM_ModelAndDataChain(benchmark::State& state) {
+  timeBuilding(state, true, buildChain);
+}
+BENCHMARK(BM_ModelAndDataChain)->Apply(chainSizes);
+
+/// Reading a URDF chain (parsing included) and making a Data for the model.
+void BM_UrdfChainAndData(benchmark::State& state) {
+  const std::string xml = chainUrdf(static_cast<unsigned int>(state.range(0)));
+  timeBuilding(state, true, [&xml](unsigned int) {
     Model model;
     Addons::URDFReadFromString(xml.c_str(), &model, false);
-    benchmark::DoNotOptimize(model.dof_count);
-  }
-  reportPerBody(state, n);
+    return model;
+  });
 }
-BENCHMARK(BM_UrdfChain)->Arg(1000)->Arg(5000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UrdfChainAndData)->Apply(chainSizes);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  bool return_memory = false;
+  int kept = 1;
+  for (int k = 1; k < argc; ++k) {
+    if (std::string(argv[k]) == "--return-memory")
+      return_memory = true;
+    else
+      argv[kept++] = argv[k];
+  }
+  argc = kept;
+#ifdef __GLIBC__
+  if (!return_memory) {
+    // Heap, not mmap, for blocks up to glibc's 32 MiB limit, and no trimming.
+    mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  }
+#else
+  (void)return_memory;
+#endif
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -3,7 +3,10 @@
 // not built with the sanitizers, which replace malloc themselves).
 #include <atomic>
 #include <cstdlib>
+#include <memory>
 #include <new>
+#include <string>
+#include <vector>
 
 #include <rbdl/Derivatives.h>
 
@@ -16,6 +19,7 @@
 namespace {
 std::atomic<bool> counting{false};
 std::atomic<long> allocations{0};
+std::atomic<long long> allocated_bytes{0};  // requested, summed over the allocations
 
 }  // namespace
 
@@ -26,15 +30,15 @@ void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
 void* __libc_realloc(void* p, std::size_t size);
 void* malloc(std::size_t size) {
-  if (counting) ++allocations;
+  if (counting) ++allocations, allocated_bytes += static_cast<long long>(size);
   return __libc_malloc(size);
 }
 void* calloc(std::size_t count, std::size_t size) {
-  if (counting) ++allocations;
+  if (counting) ++allocations, allocated_bytes += static_cast<long long>(count * size);
   return __libc_calloc(count, size);
 }
 void* realloc(void* p, std::size_t size) {
-  if (counting) ++allocations;
+  if (counting) ++allocations, allocated_bytes += static_cast<long long>(size);
   return __libc_realloc(p, size);
 }
 }
@@ -47,10 +51,18 @@ namespace {
 template <typename F>
 long countAllocations(F&& f) {
   allocations = 0;
+  allocated_bytes = 0;
   counting = true;
   f();
   counting = false;
   return allocations;
+}
+
+/// Bytes requested from the heap by f (summed, freed memory included).
+template <typename F>
+long long countAllocatedBytes(F&& f) {
+  countAllocations(f);
+  return allocated_bytes;
 }
 
 TEST(Allocations, AnalyticDerivativesDoNotAllocate) {
@@ -67,12 +79,49 @@ TEST(Allocations, AnalyticDerivativesDoNotAllocate) {
   VectorNd qdd(n);
   MatrixNd d_dq = MatrixNd::Zero(n, n), d_dqd = d_dq, d_dtau = d_dq;
   Data data(model);
+  // The first call of each sizes the work arrays it uses (Data leaves them
+  // empty); later calls allocate nothing.
+  EXPECT_GT(countAllocations(
+                [&] { InverseDynamicsDerivatives(model, data, q, qd, tau, d_dq, d_dqd, &f_ext); }),
+            0);
   EXPECT_EQ(0, countAllocations([&] {
               InverseDynamicsDerivatives(model, data, q, qd, tau, d_dq, d_dqd, &f_ext);
+            }));
+  EXPECT_EQ(2, countAllocations([&] {  // H and dtau_dqdot
+              ForwardDynamicsDerivatives(model, data, q, qd, tau, qdd, d_dq, d_dqd, d_dtau, &f_ext);
             }));
   EXPECT_EQ(0, countAllocations([&] {
               ForwardDynamicsDerivatives(model, data, q, qd, tau, qdd, d_dq, d_dqd, d_dtau, &f_ext);
             }));
+  EXPECT_EQ(0, countAllocations([&] {
+              InverseDynamicsDerivatives(model, data, q, qd, tau, d_dq, d_dqd, &f_ext);
+            }));
+}
+
+TEST(Allocations, BuildingAModelAndItsDataTakesLinearMemory) {
+  // Building a 10,000-body chain and a Data for it requests a bounded number
+  // of bytes per body from the heap, growth of the model's arrays included.
+  // AddBody leaves the Model's own state to its first use, and a Data leaves
+  // the derivative work arrays (two of them n x n, 800 MB each here) to the
+  // first derivative call.
+  const unsigned int bodies = 10000;
+  const Body link(1., Vector3d(0., 0., 0.05), Vector3d(0.01, 0.01, 0.001));
+  std::vector<std::string> names;
+  for (unsigned int i = 1; i <= bodies; ++i)
+    names.push_back("link" + std::to_string(i));
+  Model model;
+  const long long building = countAllocatedBytes([&] {
+    for (unsigned int i = 0; i < bodies; ++i)
+      model.AppendBody(Xtrans(Vector3d(0., 0., 0.1)), Joint(JointTypeRevoluteY), link, names[i]);
+  });
+  EXPECT_EQ(model.dof_count, bodies);
+  EXPECT_LT(building / bodies, 4000) << building << " bytes";
+  std::unique_ptr<Data> data;
+  const long long sizing = countAllocatedBytes([&] { data.reset(new Data(model)); });
+  EXPECT_LT(sizing / bodies, 3000) << sizing << " bytes";
+  EXPECT_EQ(data->derivative_work.H.size(), 0);
+  EXPECT_EQ(data->derivative_work.dtau_dqdot.size(), 0);
+  EXPECT_TRUE(data->derivative_work.v.empty());
 }
 
 TEST(Allocations, AlgorithmsDoNotAllocate) {

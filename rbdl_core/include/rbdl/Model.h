@@ -4,10 +4,10 @@
 /// Model/Data split: DataTpl<T> holds everything an algorithm writes (joint
 /// transforms, velocities, accelerations, articulated inertias, ...), for a
 /// scalar T. Model holds the topology and the inertial parameters and, for
-/// RBDL compatibility, inherits one DataTpl<double>: RBDL code reads
-/// model.v, model.X_base, ... exactly as before, and the RBDL signatures
-/// f(Model&, ...) call f(model, model_as_data, ...). Threads that share one
-/// Model each own a Data: f(const Model&, Data&, ...) writes only into Data.
+/// RBDL compatibility, inherits one DataTpl<double>: RBDL code reads model.v,
+/// model.X_base, ... as before once a call sized them (AddBody leaves that to
+/// the first call), and the RBDL signatures f(Model&, ...) call f(model, model_as_data, ...).
+/// Threads that share one Model each own a Data: f(const Model&, Data&, ...) writes only into it.
 #ifndef RBDL_MODEL_H
 #define RBDL_MODEL_H
 
@@ -40,28 +40,23 @@ struct DataTpl {
 
   /// An empty Data; call resize(model) before use.
   DataTpl() = default;
-  /// Sizes every member for `model` (allocates; the algorithms then do not).
+  /// Sizes every member for `model` (allocates; the algorithms then do not,
+  /// but for the first derivative call, which sizes derivative_work).
   explicit DataTpl(const Model& model) { resize(model); }
   /// Sizes every member for `model` and sets the motion subspaces S and
   /// multdof3_S of the built-in joints and the composite inertias Ic to I.
   /// Call it again after the model gains bodies.
   void resize(const Model& model);
-  /// Appends the entries of the model's last movable body to the per-body
-  /// members (amortised O(1), so that building a model stays linear) and
-  /// marks the Data as the model's; the DoF-sized members (d, u, S_base,
-  /// derivative_work) wait for resize(), which the algorithms call on first
-  /// use (see dof_members_sized). Used by Model::AddBody on its own Data.
-  void appendBody(const Model& model);
-
   /// Sinew addition: Model::structure_revision of the model this Data was
   /// made for (0: never sized, e.g. default-constructed). Every Data-form
   /// function compares it with the model's in O(1) and refuses a Data of
   /// another model, or of the same model before it gained bodies.
   std::uint64_t model_revision = 0;
-  /// Sinew addition: false while the DoF-sized members wait for resize()
-  /// (the Model's own Data after AddBody, or a copy of it); the algorithms
-  /// then size them once, on first use.
-  bool dof_members_sized = false;
+  /// Sinew addition: false while the members wait for resize(): Model::AddBody
+  /// only marks the Model's own Data so (growing some thirty per-body arrays
+  /// on every body would make building a large model memory-bound), and the
+  /// algorithms size it, or a copy of it, once, on first use.
+  bool members_sized = false;
 
   /// Spatial velocity of each body (body coordinates).
   std::vector<SpatialVector> v, a;
@@ -123,7 +118,10 @@ struct DataTpl {
   /// Rates of the composite momenta (RBDL's member; sized, not used by the algorithms).
 
   /// Work arrays of InverseDynamicsDerivatives and ForwardDynamicsDerivatives
-  /// (rbdl/Derivatives.h), all in base coordinates; sized by resize(). The
+  /// (rbdl/Derivatives.h), all in base coordinates. resize() leaves them
+  /// empty; the first derivative call on this Data sizes the ones it uses (an
+  /// O(1) check on later calls), so that a Data costs O(n) memory until then
+  /// (H and dtau_dqdot, n x n, only ForwardDynamicsDerivatives sizes). The
   /// formulas are at the top of src/Derivatives.cc.
   struct DerivativeWork {
     std::vector<SpatialVector> v;             ///< per body: spatial velocity

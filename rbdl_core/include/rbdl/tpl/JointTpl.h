@@ -62,49 +62,13 @@ void DataTpl<T>::resize(const Model& model) {
   S_base.setZero(6, model.qdot_size);
   hc.assign(n, zero);
   hdotc.assign(n, zero);
-  derivative_work.v.assign(n, zero);
-  derivative_work.a.assign(n, zero);
-  derivative_work.F.assign(n, zero);
-  derivative_work.F_ext.assign(n, zero);
-  derivative_work.Ic.assign(n, SpatialRigidBodyInertia());
-  derivative_work.Tc.assign(n, Matrix3::Zero());
-  derivative_work.pc.assign(n, Vector3::Zero());
-  for (auto* columns : {&derivative_work.S, &derivative_work.w, &derivative_work.c,
-                        &derivative_work.psi, &derivative_work.alpha, &derivative_work.beta,
-                        &derivative_work.zeta, &derivative_work.gamma, &derivative_work.epsilon})
-    columns->setZero(6, model.qdot_size);
-  derivative_work.H.setZero(model.qdot_size, model.qdot_size);
-  derivative_work.dtau_dqdot.setZero(model.qdot_size, model.qdot_size);
-  derivative_work.rhs.setZero(model.qdot_size);
+  // Emptied (releasing the memory of a previous model): the derivative
+  // algorithms size the parts they use on their first call on this Data.
+  derivative_work = DerivativeWork();
   for (size_t i = 1; i < n; ++i)
     Internal::initBodyEntries(model, *this, i);
   model_revision = model.structure_revision;
-  dof_members_sized = true;
-}
-
-template <typename T>
-void DataTpl<T>::appendBody(const Model& model) {
-  const size_t i = model.mBodies.size() - 1;
-  const SpatialVector zero = SpatialVector::Zero();
-  for (auto* per_body : {&v, &a, &v_J, &c_J, &S, &c, &pA, &U, &f, &hc, &hdotc, &derivative_work.v,
-                         &derivative_work.a, &derivative_work.F, &derivative_work.F_ext})
-    per_body->resize(i + 1, zero);
-  multdof3_S.resize(i + 1, Matrix63::Zero());
-  multdof3_U.resize(i + 1, Matrix63::Zero());
-  X_J.resize(i + 1, SpatialTransform());
-  X_lambda.resize(i + 1, SpatialTransform());
-  X_base.resize(i + 1, SpatialTransform());
-  IA.resize(i + 1, SpatialMatrix::Zero());
-  multdof3_Dinv.resize(i + 1, Matrix3::Zero());
-  multdof3_u.resize(i + 1, Vector3::Zero());
-  Ic.resize(i + 1, SpatialRigidBodyInertia());
-  Ic_base.resize(i + 1, SpatialRigidBodyInertia());
-  derivative_work.Ic.resize(i + 1, SpatialRigidBodyInertia());
-  derivative_work.Tc.resize(i + 1, Matrix3::Zero());
-  derivative_work.pc.resize(i + 1, Vector3::Zero());
-  Internal::initBodyEntries(model, *this, i);
-  model_revision = model.structure_revision;
-  dof_members_sized = false;
+  members_sized = true;
 }
 
 namespace Internal {
