@@ -130,4 +130,13 @@ if(BUILD_TESTING)
   set_tests_properties(lift_study_sigterm PROPERTIES
     PASS_REGULAR_EXPRESSION "staged\n\\. \\.\\. log pid results sub thesis.tex "
     FAIL_REGULAR_EXPRESSION "partial" TIMEOUT 120)
+  # SIGTERM to a multi-start while its starts solve: the starts end with it (none is left
+  # running; the pattern [-]-out does not match this sh line itself) and no staging
+  # folder is left.
+  string(REPLACE "@TEST@" "sigterm_starts" _setup_sigterm_starts "${_setup}")
+  add_test(NAME lift_study_sigterm_starts
+           COMMAND sh -c "${_setup_sigterm_starts} || exit 1; ('$<TARGET_FILE:lift-study>' --quick --starts naive,naive-short --no-plots --out study > log 2>&1 & echo $! > pid; wait) & for i in $(seq 600); do ls study.partial-*/starts/naive-short.log > /dev/null 2>&1 && echo staged && break; sleep 0.1; done; sleep 2; kill -TERM $(cat pid); wait; sleep 1; pgrep -f '[-]-out study[.]partial' > /dev/null && echo 'starts still running' && pkill -f '[-]-out study[.]partial'; ls -a | tr '\\n' ' '")
+  set_tests_properties(lift_study_sigterm_starts PROPERTIES
+    PASS_REGULAR_EXPRESSION "staged\n\\. \\.\\. log pid results sub thesis.tex "
+    FAIL_REGULAR_EXPRESSION "partial|still running" TIMEOUT 120)
 endif()

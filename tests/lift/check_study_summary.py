@@ -10,7 +10,7 @@ import sys
 
 COMMON = {
     "case": str, "converged": bool, "iterations": (int, float), "solve_seconds": (int, float),
-    "cost": (int, float), "max_constraint_violation": (int, float),
+    "cost": (int, float), "activation_cost": (int, float), "max_constraint_violation": (int, float),
     "kkt_residual": (int, float), "phase_durations_s": list,
     "peak_lumbar_flexion_deg": (int, float), "peak_l5s1_extension_moment_Nm": (int, float),
     "peak_knee_flexion_deg": (int, float), "peak_hip_flexion_deg": (int, float),
@@ -54,6 +54,9 @@ def main():
             fail("%s: key '%s' has the wrong type" % (path, key))
         if isinstance(summary[key], float) and not math.isfinite(summary[key]):
             fail("%s: key '%s' is not finite" % (path, key))
+    if summary["case"] == "human" and abs(summary["activation_cost"] - summary["cost"]) > 1e-3 * summary["cost"]:
+        fail("%s: human-only, the activation cost %g must be the cost %g"
+             % (path, summary["activation_cost"], summary["cost"]))
     if summary["case"] not in ("human", "exo"):
         fail("%s: case must be 'human' or 'exo'" % path)
     if summary["formulation"] not in ("full", "compact"):

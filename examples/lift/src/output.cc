@@ -7,6 +7,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
@@ -39,42 +40,70 @@ char slot_path[kSignalSlots][kSlotPath];
 std::mutex slots_mutex;  // registration only (never taken by the handler)
 int live_slots = 0;
 struct sigaction previous_int, previous_term;
+// Child processes that write into a staging folder: ended (and waited for)
+// before the folders are removed, so that nothing writes into them again.
+constexpr int kChildSlots = 64;
+std::atomic<pid_t> child_pid[kChildSlots];
 
-/// Removes a staging folder with async-signal-safe calls only: its entries
-/// (files, empty folders), then the folder.
-void removeStagingFromHandler(const char* path) {
+/// Removes the entries of the open folder `fd` and, depth-first, of its
+/// subfolders (at most `depth` levels down), with async-signal-safe calls only.
+void removeEntriesFromHandler(int fd, int depth) {
 #ifdef __linux__
-  const int fd = ::open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd >= 0) {
-    alignas(8) char buffer[4096];
-    for (int round = 0; round < 1000; ++round) {
-      ::lseek(fd, 0, SEEK_SET);
-      const long n = ::syscall(SYS_getdents64, fd, buffer, sizeof buffer);
-      if (n <= 0) break;
-      bool removed = false;
-      for (long offset = 0; offset < n;) {
-        struct Entry {
-          uint64_t ino;
-          int64_t off;
-          unsigned short reclen;
-          unsigned char type;
-          char name[1];
-        };
-        const Entry* e = reinterpret_cast<const Entry*>(buffer + offset);
-        offset += e->reclen;
-        const char* name = e->name;
-        if (name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && name[2] == '\0'))) continue;
-        if (::unlinkat(fd, name, 0) == 0 || ::unlinkat(fd, name, AT_REMOVEDIR) == 0) removed = true;
+  alignas(8) char buffer[2048];
+  for (int round = 0; round < 1000; ++round) {
+    ::lseek(fd, 0, SEEK_SET);
+    const long n = ::syscall(SYS_getdents64, fd, buffer, sizeof buffer);
+    if (n <= 0) return;
+    bool removed = false;
+    for (long offset = 0; offset < n;) {
+      struct Entry {
+        uint64_t ino;
+        int64_t off;
+        unsigned short reclen;
+        unsigned char type;
+        char name[1];
+      };
+      const Entry* e = reinterpret_cast<const Entry*>(buffer + offset);
+      offset += e->reclen;
+      const char* name = e->name;
+      if (name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && name[2] == '\0'))) continue;
+      if (::unlinkat(fd, name, 0) == 0) {
+        removed = true;
+        continue;
       }
-      if (!removed) break;
+      if (depth > 0) {  // a folder: empty it first (O_NOFOLLOW: never leave the tree)
+        const int sub = ::openat(fd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+        if (sub >= 0) {
+          removeEntriesFromHandler(sub, depth - 1);
+          ::close(sub);
+        }
+      }
+      if (::unlinkat(fd, name, AT_REMOVEDIR) == 0) removed = true;
     }
+    if (!removed) return;
+  }
+#else
+  (void)fd, (void)depth;
+#endif
+}
+
+/// Removes a staging folder and everything in it (the program's own files and
+/// its starts' folders), with async-signal-safe calls only.
+void removeStagingFromHandler(const char* path) {
+  const int fd = ::open(path, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd >= 0) {
+    removeEntriesFromHandler(fd, 8);
     ::close(fd);
   }
-#endif
   ::rmdir(path);
 }
 
 void onTerminatingSignal(int signal_number) {
+  for (int k = 0; k < kChildSlots; ++k)
+    if (const pid_t pid = child_pid[k].load(std::memory_order_acquire); pid > 0)
+      ::kill(pid, SIGTERM);
+  for (int k = 0; k < kChildSlots; ++k)
+    if (const pid_t pid = child_pid[k].exchange(0); pid > 0) ::waitpid(pid, nullptr, 0);
   for (int k = 0; k < kSignalSlots; ++k)
     if (slot_used[k].load(std::memory_order_acquire)) removeStagingFromHandler(slot_path[k]);
   // Then what the signal did before: by default, end the program by it.
@@ -113,6 +142,26 @@ void unregisterStaging(int slot) {
     ::sigaction(SIGTERM, &previous_term, nullptr);
   }
 }
+
+}  // namespace
+
+void registerChildProcess(pid_t pid) {
+  for (int k = 0; k < kChildSlots; ++k) {
+    pid_t empty = 0;
+    if (child_pid[k].compare_exchange_strong(empty, pid)) return;
+  }
+  throw RigidBodyDynamics::Errors::RBDLError("registerChildProcess: more than " +
+                                             std::to_string(kChildSlots) + " child processes");
+}
+
+void unregisterChildProcess(pid_t pid) {
+  for (int k = 0; k < kChildSlots; ++k) {
+    pid_t expected = pid;
+    if (child_pid[k].compare_exchange_strong(expected, 0)) return;
+  }
+}
+
+namespace {
 
 /// What a marker file says: the entries its program wrote and whether the
 /// result was complete; `valid` false when there is no readable marker.

@@ -19,7 +19,7 @@ MOTOR_PEAK_TORQUE = 200.0 / 3.0
 
 # (key, label, paper human-only, paper with exo, Kingma et al. 2004)
 ROWS = [
-    ("cost", "cost (1/4 integral of sum a^2 dt)", 0.21144, 0.11749, None),
+    ("cost", "activation cost (1/4 integral of sum a^2 dt)", 0.21144, 0.11749, None),
     ("lumbar", "peak lumbar flexion, deg", 49.0, 43.0, "39 +- 14"),
     ("l5s1", "peak L5/S1 extension moment, N m", 192.0, 164.0, "199 +- 12"),
     ("knee", "peak knee flexion, deg", 60.0, None, None),
@@ -59,7 +59,7 @@ def read_csv(path):
 
 def figures_of_run(summary):
     f = {
-        "cost": summary["cost"],
+        "cost": summary.get("activation_cost", summary["cost"]),
         "lumbar": summary["peak_lumbar_flexion_deg"],
         "l5s1": -summary["peak_l5s1_extension_moment_Nm"],
         "knee": summary["peak_knee_flexion_deg"],

@@ -38,6 +38,8 @@
 #include <thread>
 #include <filesystem>
 #include <cmath>
+#include <sys/prctl.h>
+#include <unistd.h>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -64,6 +66,8 @@ const double kDeg = 180. / M_PI;
 /// Dense samples of a solution for the outputs and the validity checks: each
 /// interval integrated from its node, this many samples per interval.
 constexpr int kSamples = 10;
+/// The environment variable that tells a multi-start's child its parent's pid.
+constexpr const char* kParentVariable = "SINEW_LIFT_STUDY_PARENT";
 
 /// Every command-line choice of a study; `addOptions` declares them all, so a
 /// new option is one member here and one line there.
@@ -145,7 +149,7 @@ void addOptions(CLI::App& app, StudyOptions& o) {
                "leave out the rows that keep the box in the lifter's view");
   app.add_option("--motor-effort-weight", o.motor_effort_weight,
                  "weight of the squared normalised motor torques in the cost, next to the "
-                 "activations' 1 (default 1; 0: the paper's free motor torque)")
+                 "activations' 1 (default 0.1; 0: the paper's free motor torque)")
       ->check(cli::nonNegativeNumber());
   app.add_flag("--authors-joint-bounds", o.authors_joint_bounds,
                "the authors' joint-angle bounds instead of the physiological ranges");
@@ -386,6 +390,22 @@ ocp::ShootingTrajectory startGuess(const Study& s, const std::string& start,
     guess.kind = LiftGuess::Kind::Recorded, guess.trial = &trial;
   }
   return liftInitialGuess(*s.problem, lift, guess);
+}
+
+/// The paper's cost, 1/4 of the integral of the 18 squared activations (s),
+/// for controls linear between the nodes; with the exo the objective also
+/// prices the motors (LiftFormulation::motor_effort_weight), this does not.
+double activationCost(const ocp::MultipleShootingProblem& problem,
+                      const ocp::ShootingTrajectory& t) {
+  double cost = 0.;
+  for (int k = 0; k < problem.intervalCount(); ++k) {
+    const double h =
+        problem.nodeInfo(k + 1, t.durations).time - problem.nodeInfo(k, t.durations).time;
+    const VectorNd& a0 = t.controls[static_cast<size_t>(k)].head(LiftMuscles::kMtgCount);
+    const VectorNd& a1 = t.controls[static_cast<size_t>(k) + 1].head(LiftMuscles::kMtgCount);
+    cost += 0.25 * h * (a0.squaredNorm() + a0.dot(a1) + a1.squaredNorm()) / 3.;
+  }
+  return cost;
 }
 
 /// What a solve reports.
@@ -655,6 +675,7 @@ ValidityReport writeResults(const Study& study, const ocp::ShootingTrajectory& t
       .add("iterations", r.iterations)
       .add("solve_seconds", r.seconds)
       .add("cost", r.cost)
+      .add("activation_cost", activationCost(problem, t))
       .add("cost_scale", study.cost_unit)
       .add("max_constraint_violation", r.violation)
       .add("kkt_residual", r.kkt)
@@ -733,6 +754,13 @@ int exitStatus(const StudyOptions& o, bool converged, bool valid) {
 }
 
 int runOneStart(const StudyOptions& o, const std::string& start) {
+  // A multi-start's child ends with its parent, even one killed by SIGKILL,
+  // rather than solve on into a folder nobody reads.
+  if (const char* parent = std::getenv(kParentVariable))
+    if (std::to_string(::getppid()) == parent) {
+      ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (std::to_string(::getppid()) != parent) return 1;  // the parent already ended
+    }
   Study study = setUp(o);
   const ocp::ShootingTrajectory guess = startGuess(study, start, o);
   study.solver_options.warm_start = start == "warm" || start == "authors";
@@ -797,6 +825,16 @@ int runStarts(const StudyOptions& o, const std::vector<std::string>& starts, int
   std::vector<Child> children;
   for (const std::string& s : starts)
     children.push_back({s});
+  // Our environment plus kParentVariable = our pid, by which a child knows its parent.
+  std::vector<std::string> environment = {std::string(kParentVariable) + "=" +
+                                          std::to_string(::getpid())};
+  for (char** e = environ; *e != nullptr; ++e)
+    if (std::string(*e).rfind(std::string(kParentVariable) + "=", 0) != 0)
+      environment.push_back(*e);
+  std::vector<char*> child_environment;
+  for (std::string& e : environment)
+    child_environment.push_back(e.data());
+  child_environment.push_back(nullptr);
   size_t next = 0;
   int running = 0;
   const auto begin = std::chrono::steady_clock::now();
@@ -819,11 +857,13 @@ int runStarts(const StudyOptions& o, const std::vector<std::string>& starts, int
       posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
                                        0644);
       posix_spawn_file_actions_adddup2(&actions, 1, 2);
-      const int error = posix_spawn(&c.pid, self.c_str(), &actions, nullptr, cargs.data(), environ);
+      const int error = posix_spawn(&c.pid, self.c_str(), &actions, nullptr, cargs.data(),
+                                    child_environment.data());
       posix_spawn_file_actions_destroy(&actions);
       if (error != 0)
         throw RigidBodyDynamics::Errors::RBDLError("cannot start '" + self + "' for start " +
                                                    c.start);
+      registerChildProcess(c.pid);
       ++running;
       std::cout << std::fixed << std::setprecision(0) << "[" << elapsed() << " s] start " << c.start
                 << ": running" << std::endl;
@@ -831,6 +871,7 @@ int runStarts(const StudyOptions& o, const std::vector<std::string>& starts, int
     int status = 0;
     const pid_t done = waitpid(-1, &status, WNOHANG);
     if (done > 0) {
+      unregisterChildProcess(done);
       for (Child& c : children)
         if (c.pid == done) {
           c.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -75,11 +75,14 @@ struct LiftFormulation {
   /// Weight w of the exoskeleton motors in the cost: the running cost is
   /// 1/4 (sum of the 18 squared activations + w sum of the 2 squared motor
   /// controls), the controls being the motor torques over their bounds. With
-  /// w = 1 a motor's normalised torque costs what a torque generator's
-  /// activation does; with w = 0 (the paper) motor torque is free, and the
-  /// optimum keeps a motor on its bound wherever the human needs more torque
-  /// than the motor gives. Ignored without the exo.
-  double motor_effort_weight = 1.;
+  /// w = 0 (the paper) motor torque is free, and the optimum keeps a motor on
+  /// its bound wherever the human needs more torque than the motor gives (the
+  /// lumbar motor at 39 of 43 nodes). The default 0.1 prices a motor at its
+  /// bound at a tenth of a fully active torque generator: the motors then
+  /// follow the load and reach their bounds only at its peaks; with w = 1 they
+  /// stay below a third of their bounds and barely relieve L5/S1 (the
+  /// lift-study page shows the measurements). Ignored without the exo.
+  double motor_effort_weight = 0.1;
   /// The joint-angle bounds narrowed to the physiological ranges of
   /// validity.h (physiologicalRanges) where the authors' bounds (§7.6) are
   /// wider: hip flexion 130 deg, neck 55 deg, wrist ulnar deviation 40 deg, ...

@@ -7,6 +7,7 @@
 
 #include <sstream>
 #include <string>
+#include <sys/types.h>
 #include <vector>
 
 namespace sinew {
@@ -56,6 +57,14 @@ class StagedFolder {
   bool committed_ = false;
   int signal_slot_ = -1;
 };
+
+/// Child processes that write into a live StagedFolder's staging folder (the
+/// starts of a multi-start): on SIGINT or SIGTERM each gets SIGTERM and is
+/// waited for before the staging folders are removed. Register a child right
+/// after starting it and unregister it once it has been waited for. Throws
+/// RBDLError beyond 64 children at once.
+void registerChildProcess(pid_t pid);
+void unregisterChildProcess(pid_t pid);
 
 /// Writes text to a file; throws RBDLInvalidFileError naming it on failure.
 void writeTextFile(const std::string& path, const std::string& text);
