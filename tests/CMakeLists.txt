@@ -62,6 +62,27 @@ target_link_libraries(rbdl_compat_program PRIVATE Sinew::core)
 add_test(NAME rbdl_compat_program COMMAND rbdl_compat_program)
 set_tests_properties(rbdl_compat_program PROPERTIES PASS_REGULAR_EXPRESSION "rbdl-compat: ok")
 
+# One RBDL 3.3 program per public RBDL header, each including only that header
+# (so every header is self-contained) and calling what it declares.
+include(${CMAKE_CURRENT_SOURCE_DIR}/compat_headers/programs.cmake)
+set(_compat_programs ${SINEW_COMPAT_HEADER_CORE})
+if(SINEW_BUILD_ADDON_MUSCLE)
+  list(APPEND _compat_programs ${SINEW_COMPAT_HEADER_ADDONS})
+endif()
+foreach(_program ${_compat_programs})
+  sinew_compat_header_of(${_program} _header)
+  add_executable(rbdl_header_${_program} compat_headers/${_program}.cc)
+  target_link_libraries(rbdl_header_${_program} PRIVATE Sinew::core)
+  if(_program MATCHES "^(geometry|muscle)_")
+    target_link_libraries(rbdl_header_${_program} PRIVATE Sinew::${CMAKE_MATCH_1})
+  endif()
+  sinew_target_warnings(rbdl_header_${_program})
+  add_test(NAME rbdl_header_${_program} COMMAND rbdl_header_${_program}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(rbdl_header_${_program} PROPERTIES LABELS rbdl_compat
+    PASS_REGULAR_EXPRESSION "${_header}: ok")
+endforeach()
+
 if(SINEW_BUILD_ADDON_URDFREADER)
   sinew_add_test(test_urdfreader urdfreader/test_urdfreader.cc)
   target_link_libraries(test_urdfreader PRIVATE Sinew::urdfreader)
