@@ -38,5 +38,12 @@ foreach(program core/rbdl_compat_program urdfreader/rbdl_compat_urdfreader
   target_link_libraries(${name} PRIVATE Sinew::core Sinew::urdfreader Sinew::muscle)
   set_target_properties(${name} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 endforeach()
+# One program per RBDL header, each including only that header (tests/compat_headers).
+include(${CMAKE_CURRENT_SOURCE_DIR}/../compat_headers/programs.cmake)
+foreach(program ${SINEW_COMPAT_HEADER_CORE} ${SINEW_COMPAT_HEADER_ADDONS})
+  add_executable(rbdl_header_${program} ${CMAKE_CURRENT_SOURCE_DIR}/../compat_headers/${program}.cc)
+  target_link_libraries(rbdl_header_${program} PRIVATE Sinew::core Sinew::muscle)
+  set_target_properties(rbdl_header_${program} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+endforeach()
 # The consumer's own install rule: the add_subdirectory test checks it installs nothing of Sinew.
 install(TARGETS sinew-consumer RUNTIME DESTINATION bin)
