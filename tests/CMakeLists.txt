@@ -68,9 +68,10 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/compat_headers/programs.cmake)
 set(_compat_programs ${SINEW_COMPAT_HEADER_CORE})
 if(SINEW_BUILD_ADDON_MUSCLE)
   list(APPEND _compat_programs ${SINEW_COMPAT_HEADER_ADDONS})
-  # The fitting header exists when the muscle add-on is built with fitting (NLopt).
-  if(SINEW_MUSCLE_FITTING)
-    list(APPEND _compat_programs muscle_TorqueMuscleFittingToolkit)
+  # The fitting toolkit is built only with fitting (NLopt); the packaging tests
+  # check a package that has it.
+  if(NOT SINEW_MUSCLE_FITTING)
+    list(REMOVE_ITEM _compat_programs muscle_TorqueMuscleFittingToolkit)
   endif()
 endif()
 foreach(_program ${_compat_programs})

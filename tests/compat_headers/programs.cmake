@@ -9,7 +9,8 @@ set(SINEW_COMPAT_HEADER_CORE
 set(SINEW_COMPAT_HEADER_ADDONS
     geometry_Function geometry_SegmentedQuinticBezierToolkit geometry_SmoothSegmentedFunction
     geometry_geometry muscle_csvtools muscle_MuscleFunctionFactory
-    muscle_TorqueMuscleFunctionFactory muscle_Millard2016TorqueMuscle muscle_muscle)
+    muscle_TorqueMuscleFunctionFactory muscle_Millard2016TorqueMuscle muscle_muscle
+    muscle_TorqueMuscleFittingToolkit)
 
 # The header a program checks: sets ${out} to its path under include/.
 function(sinew_compat_header_of program out)
