@@ -107,14 +107,21 @@ OutlineBracket bracketOf(const std::array<Vector3d, 4>& at, const Vector3d& corn
   return b;
 }
 
+/// The outline's points in world coordinates at q; `update` updates the
+/// kinematics first.
+std::array<Vector3d, 4> outlineAt(Model& m, const VectorNd& q,
+                                  const std::array<LegOutlinePoint, 4>& outline, bool update) {
+  std::array<Vector3d, 4> at;
+  for (size_t k = 0; k < outline.size(); ++k)
+    at[k] = CalcBodyToBaseCoordinates(m, q, outline[k].body, outline[k].point, update && k == 0);
+  return at;
+}
+
 }  // namespace
 
 std::array<double, 2> boxLegClearances(LiftModel& lift, const VectorNd& q) {
   Model& m = lift.mutableModel();
-  const std::array<LegOutlinePoint, 4> outline = legOutline(lift);
-  std::array<Vector3d, 4> at;
-  for (size_t k = 0; k < outline.size(); ++k)
-    at[k] = CalcBodyToBaseCoordinates(m, q, outline[k].body, outline[k].point, k == 0);
+  const std::array<Vector3d, 4> at = outlineAt(m, q, legOutline(lift), true);
   std::array<double, 2> clearance;
   const std::array<Vector3d, 2> corners = {points::box_rear_bottom, points::box_rear_top};
   for (size_t i = 0; i < corners.size(); ++i) {
@@ -139,14 +146,18 @@ double gazeAngle(const Vector3d& d, double head_pitch) {
   return -std::atan2(d.z(), d.x()) - head_pitch;
 }
 
+/// d = box centre - eyes in world coordinates at q; `update` updates the kinematics first.
+Vector3d boxFromEyes(Model& m, const LiftModel& lift, const VectorNd& q, bool update) {
+  // Two statements: the first call may update the kinematics the second reads.
+  const Vector3d box = CalcBodyToBaseCoordinates(m, q, lift.box, points::box_com, update);
+  return box - CalcBodyToBaseCoordinates(m, q, lift.head, kEyes, false);
+}
+
 }  // namespace
 
 double boxGazeAngle(LiftModel& lift, const VectorNd& q) {
-  Model& m = lift.mutableModel();
-  // Two statements: the first call updates the kinematics the second reads.
-  const Vector3d box = CalcBodyToBaseCoordinates(m, q, lift.box, points::box_com, true);
-  const Vector3d d = box - CalcBodyToBaseCoordinates(m, q, lift.head, kEyes, false);
-  return gazeAngle(d, headPitch(lift.coordinates(), q));
+  return gazeAngle(boxFromEyes(lift.mutableModel(), lift, q, true),
+                   headPitch(lift.coordinates(), q));
 }
 
 LiftFormulation authorsFormulation(Case which) {
@@ -576,16 +587,11 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
     // The box's rear corners in front of the leg outline at their heights:
     // x_c - x_leg(z_c) >= kBoxLegClearance (boxLegClearances).
     const std::array<LegOutlinePoint, 4> outline = legOutline(lift_);
-    bool first = true;
+    std::array<Vector3d, 4> at;
+    if (values) at = outlineAt(m, s->q, outline, true);
     for (const Vector3d& corner : {points::box_rear_bottom, points::box_rear_top}) {
-      std::array<Vector3d, 4> at;
-      Vector3d c_at = Vector3d::Zero();
-      if (values) {
-        c_at = CalcBodyToBaseCoordinates(m, s->q, lift_.box, corner, first);
-        for (size_t k = 0; k < outline.size(); ++k)
-          at[k] = CalcBodyToBaseCoordinates(m, s->q, outline[k].body, outline[k].point, false);
-      }
-      first = false;
+      const Vector3d c_at =
+          values ? CalcBodyToBaseCoordinates(m, s->q, lift_.box, corner, false) : Vector3d::Zero();
       const OutlineBracket b = values ? bracketOf(at, c_at) : OutlineBracket();
       add(c_at.x() - b.x_leg, kBoxLegClearance, kInf, 0.1, [&] {
         const MatrixNd Jc = point_jacobian(lift_.box, corner);
@@ -604,11 +610,7 @@ void LiftShootingSystem::collectRows(const ocp::NodeInfo& node, LiftNodeState* s
   }
   if (formulation_.gaze_rows) {
     // The box within kGazeHalfAngle of the line of sight (boxGazeAngle).
-    Vector3d d = Vector3d::Zero();
-    if (values) {
-      const Vector3d box = CalcBodyToBaseCoordinates(m, s->q, lift_.box, points::box_com, true);
-      d = box - CalcBodyToBaseCoordinates(m, s->q, lift_.head, kEyes, false);
-    }
+    const Vector3d d = values ? boxFromEyes(m, lift_, s->q, true) : Vector3d::Zero();
     add(values ? gazeAngle(d, headPitch(c, s->q)) : 0., kGazeLineOfSight - kGazeHalfAngle,
         kGazeLineOfSight + kGazeHalfAngle, 0.1, [&] {
           const MatrixNd Jd =
